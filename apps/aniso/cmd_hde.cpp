@@ -34,7 +34,7 @@ std::unique_ptr<LiftSource2> make_source(const HdeArgs& a, const Mesh& mesh, con
       for (Index v = 0; v < f.size(); ++v)
         if (!std::isfinite(f.values[v]))
           throw InputError(a.field, 0, "vertex " + std::to_string(v + 1) + ": value is not finite");
-      return std::make_unique<FieldLift>(field_lift_from_values(mesh, f.values));
+      return std::make_unique<FieldLift>(mesh, f.values);
     }
   throw InputError(a.field, 0, "holds no scalar field");
 }
@@ -66,7 +66,7 @@ int run_hde(HdeArgs& a) {
     j["sigma"] = {{"max", r.sigma_max}, {"mean", r.sigma_mean}};
     nlohmann::json cycles = nlohmann::json::array();
     for (const HdeCycle& c : r.cycles)
-      cycles.push_back({{"elements", c.elements}, {"length", c.length}, {"lifted_area", c.lifted_area},
+      cycles.push_back({{"elements", c.elements}, {"s_f", c.s_f}, {"length", c.length}, {"lifted_area", c.lifted_area},
                         {"in_band", c.in_band}, {"quality_min", c.quality_min}, {"seconds", c.seconds}});
     j["cycles"] = cycles;
     j["seconds_total"] = total.seconds();
@@ -95,7 +95,10 @@ Command add_hde(CLI::App& root) {
   app->add_option("--function", args->function, "f(x, y), e.g. \"tanh(60*x)-tanh(60*(x-y)-30)\"");
   app->add_option("--field", args->field, "f at the vertices (.sol scalar): ∇f and H recovered");
   app->add_option("--scale", args->opt.scale, "s: lift (x, y, s f, s f_x, s f_y) in the data's units (default: normalised)");
-  app->add_option("--strength", args->opt.strength, "s0 of the normalised lift (default 0.05)");
+  app->add_option("--strength", args->opt.strength, "s0 of the normalised lift (fixed; default: from --area-ratio)")
+      ->each([args](const std::string&) { args->opt.area_ratio = 0; });
+  app->add_option("--area-ratio", args->opt.area_ratio,
+                  "kappa: s0 chosen on every cycle so that the lifted area is kappa times the planar one (default 4)");
   app->add_option("--length", args->opt.length, "target edge length L in R5");
   app->add_option("--target", args->opt.target, "target element count N (L from the lifted area)");
   app->add_option("--cycles", args->opt.cycles, "adaptations, the area measured again each time (default 4)");

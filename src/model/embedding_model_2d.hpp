@@ -14,11 +14,13 @@
 /// a small displacement and the ideal apex of a triangle for smoothing.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "core/predicates.hpp"
 #include "core/types.hpp"
 #include "core/vec.hpp"
+#include "metric/clip.hpp"
 #include "model/lift_source.hpp"
 #include "model/spd2.hpp"
 
@@ -150,7 +152,8 @@ class EmbeddingModel2 {
   }
   Sym2 local_metric(const Point& p) const { return induced_metric(p); }
 
-  /// G = sx² I + s_f² ∇f∇fᵀ + s_g² H² (all over L²): the lift's first fundamental form.
+  /// G = sx² I + s_f² ∇f∇fᵀ + s_g² H² (all over L²): the lift's first fundamental form, its
+  /// eigenvalues clipped to 1/min_size² when there is a size floor.
   Sym2 induced_metric(const Point& p) const {
     const Sym2& h = p.h;
     const double h2_11 = h.m[0] * h.m[0] + h.m[1] * h.m[1];
@@ -160,6 +163,11 @@ class EmbeddingModel2 {
     g.m[0] = sx_ * sx_ + sf_ * sf_ * p.g[0] * p.g[0] + sg_ * sg_ * h2_11;
     g.m[1] = sf_ * sf_ * p.g[0] * p.g[1] + sg_ * sg_ * h2_12;
     g.m[2] = sx_ * sx_ + sf_ * sf_ * p.g[1] * p.g[1] + sg_ * sg_ * h2_22;
+    // The size floor again: no direction asks for elements thinner than min_size. Quality reads
+    // this metric, so a sliver whose height is below the floor looks like one, however good its
+    // lifted shape (a lift from recovered derivatives near a singularity makes such slivers look
+    // fine in R⁵, and the solver then meets a numerically singular system).
+    if (inv_min_size_ > 0) g = clip_sizes(g, 1.0 / inv_min_size_, std::numeric_limits<double>::infinity());
     return g;
   }
 

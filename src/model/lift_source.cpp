@@ -78,9 +78,10 @@ LiftSample FieldLift::eval(const Vec2& p, Index hint) const {
   return s;
 }
 
-FieldLift field_lift_from_values(const Mesh& mesh, const std::vector<double>& values) {
-  RecoveredDerivatives d = recover_derivatives(mesh, values);
-  return FieldLift(mesh, values, std::move(d.gradient), std::move(d.hessian));
-}
+FieldLift::FieldLift(const Mesh& mesh, const std::vector<double>& values)
+    : FieldLift(mesh, values, recover_derivatives(mesh, values)) {}
+
+FieldLift::FieldLift(const Mesh& mesh, const std::vector<double>& values, RecoveredDerivatives d)
+    : FieldLift(mesh, values, std::move(d.gradient), std::move(d.hessian)) {}
 
 }  // namespace aniso

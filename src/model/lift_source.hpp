@@ -10,6 +10,7 @@
 #include "expr/expr.hpp"
 #include "mesh/locate.hpp"
 #include "mesh/mesh.hpp"
+#include "metric/recovery.hpp"
 
 namespace aniso {
 
@@ -47,6 +48,12 @@ class FieldLift final : public LiftSource2 {
   /// values: n; gradient: 2n; hessian: 3n (xx xy yy), all at the vertices of `mesh`.
   FieldLift(const Mesh& mesh, std::vector<double> values, std::vector<double> gradient,
             std::vector<double> hessian);
+  /// From values only: gradient and Hessian by quadratic least-squares recovery.
+  FieldLift(const Mesh& mesh, const std::vector<double>& values);
+  // The locator refers to this object's own arrays: a copy or a move would leave it pointing
+  // into the source.
+  FieldLift(const FieldLift&) = delete;
+  FieldLift& operator=(const FieldLift&) = delete;
   LiftSample eval(const Vec2& p, Index hint) const override;
   /// The shortest edge of the background triangle `hint`: inside it f, ∇f and H are linear.
   double linear_size(Index hint) const override { return hint >= 0 ? shortest_edge_[hint] : 0.0; }
@@ -54,6 +61,8 @@ class FieldLift final : public LiftSource2 {
   Index vertex_hint(Index v) const { return locator_.adjacency().vertex_cell[v]; }
 
  private:
+  FieldLift(const Mesh& mesh, const std::vector<double>& values, RecoveredDerivatives d);
+
   std::vector<double> xyz_;
   std::vector<Index> tri_;
   std::vector<double> f_, g_, h_;
@@ -61,7 +70,5 @@ class FieldLift final : public LiftSource2 {
   TriangleLocator locator_;
 };
 
-/// FieldLift from values only: gradient and Hessian by quadratic least-squares recovery.
-FieldLift field_lift_from_values(const Mesh& mesh, const std::vector<double>& values);
 
 }  // namespace aniso

@@ -27,35 +27,168 @@ double triangle_anisotropy(const double* a, const double* b, const double* c) {
   return s_max / std::sqrt(s_min2);
 }
 
-double lifted_area(const Mesh& mesh, const LiftSource2& source, double s_f, double s_g) {
-  // Each triangle cut into k² similar ones, √det G at their centroids (midpoint rule): the
-  // source is sampled finely enough to see layers thinner than the triangles.
-  constexpr int k = 4;
-  double area = 0;
-  Index hint = kNone;
-  for (Index t = 0; t < mesh.n_triangles(); ++t) {
-    const Vec2 a = Vec2::load(mesh.point(mesh.triangles[3 * t]));
-    const Vec2 b = Vec2::load(mesh.point(mesh.triangles[3 * t + 1]));
-    const Vec2 c = Vec2::load(mesh.point(mesh.triangles[3 * t + 2]));
-    const double sub = std::fabs(0.5 * cross(b - a, c - a)) / (k * k);
-    for (int i = 0; i < k; ++i)
-      for (int j = 0; i + j < k; ++j)
-        for (int up = 0; up < 2; ++up) {
-          if (up && i + j == k - 1) continue;  // the k² subtriangles: k(k+1)/2 up, k(k−1)/2 down
-          const double u = up ? (i + 2.0 / 3) / k : (i + 1.0 / 3) / k;
-          const double v = up ? (j + 2.0 / 3) / k : (j + 1.0 / 3) / k;
-          const Vec2 p = a + u * (b - a) + v * (c - a);
-          const LiftSample s = source.eval(p, hint);
-          hint = s.hint;
-          const Sym2& h = s.hess;
-          Sym2 g;
-          g.m[0] = 1 + s_f * s_f * s.grad[0] * s.grad[0] + s_g * s_g * (h.m[0] * h.m[0] + h.m[1] * h.m[1]);
-          g.m[1] = s_f * s_f * s.grad[0] * s.grad[1] + s_g * s_g * h.m[1] * (h.m[0] + h.m[2]);
-          g.m[2] = 1 + s_f * s_f * s.grad[1] * s.grad[1] + s_g * s_g * (h.m[1] * h.m[1] + h.m[2] * h.m[2]);
-          area += sub * std::sqrt(det(g));
-        }
+namespace {
+
+Sym2 lift_part(const LiftSample& s, double s_f, double s_g);
+
+/// √det G of the lift with scales (s_f, s_g) at one sample.
+double area_density(const LiftSample& s, double s_f, double s_g) {
+  const Sym2 p = lift_part(s, s_f, s_g);
+  // det(I + P) = 1 + tr P + det P
+  return std::sqrt(std::max(0.0, 1 + p.m[0] + p.m[2] + p.m[0] * p.m[2] - p.m[1] * p.m[1]));
+}
+
+/// Adaptive quadrature of the lifted area: every triangle is cut 2 × 2, and each piece is
+/// integrated by its edge midpoints (weight a third of its area each: exact for quadratics),
+/// unless the densities √det G (at the scales s_f, s_g) at its corners and midpoints differ by
+/// more than a factor 2: then it is cut in 4 again (the midpoints become corners), down to 8 more
+/// levels (a 512th of the triangle's side) or to the source's linear size. Calls
+/// visit(weight, sample) at the quadrature points. A start mesh whose triangles are much wider
+/// than a layer sees the layer this way, not only its tail: an area measured on the tail asks for
+/// a lift many times too strong, and the first cycle then floods the layer with elements.
+template <class Visit>
+class LiftQuadrature {
+ public:
+  LiftQuadrature(const LiftSource2& source, double s_f, double s_g, Visit& visit)
+      : source_(source), s_f_(s_f), s_g_(s_g), visit_(visit) {}
+
+  void triangle(const Vec2& a, const Vec2& b, const Vec2& c) {
+    const Node na = node(a), nb = node(b), nc = node(c);
+    const Node ab = node(0.5 * (a + b)), bc = node(0.5 * (b + c)), ca = node(0.5 * (c + a));
+    piece(na, ab, ca, kDepth);
+    piece(ab, nb, bc, kDepth);
+    piece(ca, bc, nc, kDepth);
+    piece(ab, bc, ca, kDepth);
   }
+
+ private:
+  static constexpr int kDepth = 8;
+
+  struct Node {
+    Vec2 x;
+    LiftSample s;
+    double density = 1;
+  };
+
+  Node node(const Vec2& x) {
+    Node n;
+    n.x = x;
+    n.s = source_.eval(x, hint_);
+    hint_ = n.s.hint;
+    n.density = area_density(n.s, s_f_, s_g_);
+    return n;
+  }
+
+  void piece(const Node& a, const Node& b, const Node& c, int depth) {
+    const double area = std::fabs(0.5 * cross(b.x - a.x, c.x - a.x));
+    const Node ab = node(0.5 * (a.x + b.x)), bc = node(0.5 * (b.x + c.x)), ca = node(0.5 * (c.x + a.x));
+    const double lo = std::min({a.density, b.density, c.density, ab.density, bc.density, ca.density});
+    const double hi = std::max({a.density, b.density, c.density, ab.density, bc.density, ca.density});
+    const double linear = source_.linear_size(a.s.hint);
+    const bool resolved = !(hi > 2 * lo) || (linear > 0 && norm(b.x - a.x) < linear);
+    if (depth == 0 || resolved) {
+      visit_(area / 3, ab.s);
+      visit_(area / 3, bc.s);
+      visit_(area / 3, ca.s);
+      return;
+    }
+    piece(a, ab, ca, depth - 1);
+    piece(ab, b, bc, depth - 1);
+    piece(ca, bc, c, depth - 1);
+    piece(ab, bc, ca, depth - 1);
+  }
+
+  const LiftSource2& source_;
+  double s_f_, s_g_;
+  Visit& visit_;
+  Index hint_ = kNone;
+};
+
+/// Calls visit(weight, sample) over `mesh` by LiftQuadrature at the scales (s_f, s_g).
+template <class Visit>
+void for_each_lift_sample(const Mesh& mesh, const LiftSource2& source, double s_f, double s_g, Visit&& visit) {
+  LiftQuadrature<std::remove_reference_t<Visit>> q(source, s_f, s_g, visit);
+  for (Index t = 0; t < mesh.n_triangles(); ++t)
+    q.triangle(Vec2::load(mesh.point(mesh.triangles[3 * t])), Vec2::load(mesh.point(mesh.triangles[3 * t + 1])),
+               Vec2::load(mesh.point(mesh.triangles[3 * t + 2])));
+}
+
+/// P = s_f² ∇f∇fᵀ + s_g² H² at one sample, so that the induced metric is G = I + P.
+Sym2 lift_part(const LiftSample& s, double s_f, double s_g) {
+  const Sym2& h = s.hess;
+  Sym2 p;
+  p.m[0] = s_f * s_f * s.grad[0] * s.grad[0] + s_g * s_g * (h.m[0] * h.m[0] + h.m[1] * h.m[1]);
+  p.m[1] = s_f * s_f * s.grad[0] * s.grad[1] + s_g * s_g * h.m[1] * (h.m[0] + h.m[2]);
+  p.m[2] = s_f * s_f * s.grad[1] * s.grad[1] + s_g * s_g * (h.m[1] * h.m[1] + h.m[2] * h.m[2]);
+  return p;
+}
+
+/// s0 with A(s0) = κ |Ω| on samples refined for the lift at s_ref (see strength_for_area_ratio).
+double solve_area_ratio(const Mesh& mesh, const LiftSource2& source, double D, double R, double kappa, double s_ref) {
+  std::vector<double> w, tr, dt;
+  double planar = 0;
+  // s_ref < 0: no refinement (scales 0 make every density 1)
+  const double rf = s_ref > 0 ? s_ref * D / R : 0, rg = s_ref > 0 ? s_ref * D * D / R : 0;
+  for_each_lift_sample(mesh, source, rf, rg, [&](double wt, const LiftSample& s) {
+    const Sym2 p = lift_part(s, D / R, D * D / R);
+    planar += wt;
+    if (!(p.m[0] + p.m[2] > 0) || !std::isfinite(p.m[0] + p.m[2])) return;
+    w.push_back(wt);
+    tr.push_back(p.m[0] + p.m[2]);
+    dt.push_back(std::max(0.0, p.m[0] * p.m[2] - p.m[1] * p.m[1]));
+  });
+  if (w.empty() || !(planar > 0)) return 0;
+  const double want = kappa * planar;
+  // A(s) and dA/ds in one sweep
+  auto area = [&](double s0, double* slope) {
+    const double s2 = s0 * s0;
+    double a = planar, da = 0;
+    for (size_t i = 0; i < w.size(); ++i) {
+      const double root = std::sqrt(1 + s2 * tr[i] + s2 * s2 * dt[i]);
+      a += w[i] * (root - 1);
+      da += w[i] * (s0 * tr[i] + 2 * s2 * s0 * dt[i]) / root;
+    }
+    *slope = da;
+    return a;
+  };
+  // Newton on log A(e^t) = log want (log A is increasing in t), kept inside a bisection bracket
+  double lo = std::log(1e-12), hi = std::log(1e12), t = 0;
+  for (int it = 0; it < 100; ++it) {
+    double slope = 0;
+    const double a = area(std::exp(t), &slope);
+    const double g = std::log(a / want);
+    if (std::fabs(g) < 1e-6) break;
+    (g < 0 ? lo : hi) = t;
+    const double dg = slope * std::exp(t) / a;  // d log A / dt
+    double next = dg > 0 ? t - g / dg : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    t = next;
+    if (hi - lo < 1e-9) break;
+  }
+  return std::exp(t);
+}
+
+}  // namespace
+
+double lifted_area(const Mesh& mesh, const LiftSource2& source, double s_f, double s_g) {
+  double area = 0;
+  for_each_lift_sample(mesh, source, s_f, s_g, [&](double w, const LiftSample& s) { area += w * area_density(s, s_f, s_g); });
   return area;
+}
+
+double strength_for_area_ratio(const Mesh& mesh, const LiftSource2& source, double D, double R, double kappa) {
+  // With s_f = s0 D/R and s_g = s0 D²/R, P(s0) = s0² P(1), so det G = 1 + s0² tr P1 + s0⁴ det P1:
+  // one pass over the samples, then A(s0) is a sum over three numbers per sample. The samples
+  // are refined where the lift at the current guess s0 varies (LiftQuadrature): twice, from a
+  // guess on the unrefined samples, which overestimates s0 when they miss a layer's core.
+  double s0 = solve_area_ratio(mesh, source, D, R, kappa, -1);
+  for (int round = 0; round < 2 && s0 > 0; ++round) {
+    const double next = solve_area_ratio(mesh, source, D, R, kappa, s0);
+    const bool settled = std::fabs(std::log(next / s0)) < 0.1;
+    s0 = next;
+    if (settled) break;
+  }
+  return s0;
 }
 
 EmbeddingScales hde_scales(const Mesh& mesh, const LiftSource2& source, const HdeOptions& opt) {
@@ -83,16 +216,29 @@ EmbeddingScales hde_scales(const Mesh& mesh, const LiftSource2& source, const Hd
     sc.s_f = sc.s_g = 0;  // a constant f lifts to the plane itself
     return sc;
   }
-  sc.s_f = opt.strength * D / R;
-  sc.s_g = opt.strength * D * D / R;
+  const double s0 = opt.area_ratio > 0 ? strength_for_area_ratio(mesh, source, D, R, opt.area_ratio) : opt.strength;
+  sc.s_f = s0 * D / R;
+  sc.s_g = s0 * D * D / R;
   return sc;
 }
 
 namespace {
 
+double planar_area(const Mesh& mesh) {
+  double a = 0;
+  for (Index t = 0; t < mesh.n_triangles(); ++t) {
+    const Vec2 p = Vec2::load(mesh.point(mesh.triangles[3 * t]));
+    a += std::fabs(0.5 * cross(Vec2::load(mesh.point(mesh.triangles[3 * t + 1])) - p,
+                               Vec2::load(mesh.point(mesh.triangles[3 * t + 2])) - p));
+  }
+  return a;
+}
+
 void check_options(const HdeOptions& o) {
   if (o.scale < 0 || !std::isfinite(o.scale)) throw InputError("--scale", 0, "must be positive");
   if (!(o.strength > 0) || !std::isfinite(o.strength)) throw InputError("--strength", 0, "must be positive");
+  if (o.area_ratio != 0 && !(o.area_ratio > 1 && std::isfinite(o.area_ratio)))
+    throw InputError("--area-ratio", 0, "must be larger than 1 (the lifted area is never smaller than the planar one)");
   if (o.length < 0 || !std::isfinite(o.length)) throw InputError("--length", 0, "must be positive");
   if (o.length == 0 && !(o.target > 0)) throw InputError("hde", 0, "give --length L or --target N (N > 0)");
   if (o.target < 0) throw InputError("--target", 0, "must be positive");
@@ -108,12 +254,20 @@ HdeResult adapt_hde(const Mesh& start, const LiftSource2& source, const HdeOptio
   if (start.dim != 2 || start.n_triangles() == 0) throw InputError("hde", 0, "needs a planar triangle mesh");
   HdeResult res;
   Mesh mesh = start;
-  EmbeddingScales sc = hde_scales(mesh, source, opt);
+  EmbeddingScales sc;
+  double count_factor = 1;
   for (int c = 0; c < opt.cycles; ++c) {
     Stopwatch sw;
     HdeCycle cy;
-    cy.lifted_area = lifted_area(mesh, source, sc.s_f, sc.s_g);
-    sc.length = opt.length > 0 ? opt.length : std::sqrt(4.0 * cy.lifted_area / (std::sqrt(3.0) * opt.target));
+    // the scales again on each cycle's mesh: an area ratio measured on a start that misses a
+    // layer is corrected once the layer is resolved
+    if (c == 0 || (opt.scale == 0 && opt.area_ratio > 0)) sc = hde_scales(mesh, source, opt);
+    cy.s_f = sc.s_f;
+    // with the area rule the lifted area is κ |Ω| by construction
+    cy.lifted_area = opt.scale == 0 && opt.area_ratio > 0 && sc.s_f > 0 ? opt.area_ratio * planar_area(mesh)
+                                                                        : lifted_area(mesh, source, sc.s_f, sc.s_g);
+    sc.length = opt.length > 0 ? opt.length
+                               : count_factor * std::sqrt(4.0 * cy.lifted_area / (std::sqrt(3.0) * opt.target));
     sc.min_size = opt.hmin;
     EmbeddingModel2 model(source, sc);
     TriMesh tm = TriMesh::from_mesh(mesh);
@@ -133,12 +287,17 @@ HdeResult adapt_hde(const Mesh& start, const LiftSource2& source, const HdeOptio
     cy.quality_mean = res.after.quality_mean;
     cy.seconds = sw.seconds();
     res.cycles.push_back(cy);
+    // Count feedback: a unit mesh's triangles are on average smaller than equilateral ones of
+    // side L (edges anywhere in [0.71, 1.41] are accepted, and a start's edges already in the
+    // band are kept), so the next cycle lengthens L by √(obtained / asked); counts go as 1/L².
+    if (opt.length == 0 && cy.elements > 0)
+      count_factor *= std::clamp(std::sqrt(static_cast<double>(cy.elements) / opt.target), 0.8, 1.25);
     if (opt.log.verbosity >= 1) {
       char line[200];
       std::snprintf(line, sizeof line,
-                    "cycle %d: L %.4g (lifted area %.4g), %d triangles, %.2f%% of R5 edges in [0.71, 1.41], "
+                    "cycle %d: s_f %.4g, L %.4g (lifted area %.4g), %d triangles, %.2f%% of R5 edges in [0.71, 1.41], "
                     "quality worst %.3f mean %.3f, %.2f s",
-                    c + 1, cy.length, cy.lifted_area, cy.elements, 100 * cy.in_band, cy.quality_min,
+                    c + 1, cy.s_f, cy.length, cy.lifted_area, cy.elements, 100 * cy.in_band, cy.quality_min,
                     cy.quality_mean, cy.seconds);
       opt.log.info(1, line);
     }

@@ -6,7 +6,12 @@
 /// Scales. `scale` > 0 gives s_f = s_g = scale in the units of the data (the form of the HDE
 /// papers). By default the lift is made independent of units: with D the largest side of the
 /// mesh's bounding box and R the range of f over its vertices, s_f = s0 D/R and s_g = s0 D²/R,
-/// so that Φ/D = (X, s0 F, s0 ∇_X F) with X = x/D and F = f/R; `strength` is s0.
+/// so that Φ/D = (X, s0 F, s0 ∇_X F) with X = x/D and F = f/R. s0 is `strength` when
+/// `area_ratio` is 0; by default (`area_ratio` κ > 0) s0 is chosen on every cycle so that the
+/// lifted area is κ times the planar one: A(s0) = κ |Ω|. A fixed s0 is unit-free but not
+/// sharpness-free (H of a layer of width ε grows like 1/ε², so an s0 that suits one layer floods
+/// a thinner one with slivers); the area ratio is both, and says directly what fraction of the
+/// elements go to the features (about 1 − 1/κ).
 ///
 /// Length. `length` > 0 fixes L. Otherwise L comes from the target count N and the lifted area
 /// A = ∫ √det G dx (G the induced metric, sampled from the source on every triangle subdivided
@@ -28,7 +33,8 @@ namespace aniso {
 
 struct HdeOptions {
   double scale = 0;       ///< s_f = s_g = scale when > 0, else normalised (see above)
-  double strength = 0.05;  ///< s0 of the normalised lift (chosen on f2 and a circular front, docs/hde.md)
+  double strength = 0.05;  ///< s0 of the normalised lift when area_ratio is 0
+  double area_ratio = 4;   ///< κ: s0 such that the lifted area is κ |Ω| (0: use strength); docs/hde.md
   double length = 0;      ///< target length L in R⁵ when > 0
   double target = 0;      ///< target element count N (when length is 0)
   int cycles = 4;         ///< adaptations, each on the previous mesh (area re-measured)
@@ -47,6 +53,7 @@ double triangle_anisotropy(const double* a, const double* b, const double* c);
 
 struct HdeCycle {
   Index elements = 0, vertices = 0;
+  double s_f = 0;  ///< the weight of f in this cycle's lift
   double length = 0, lifted_area = 0, in_band = 0, quality_min = 0, quality_mean = 0, seconds = 0;
 };
 
@@ -66,6 +73,11 @@ double lifted_area(const Mesh& mesh, const LiftSource2& source, double s_f, doub
 
 /// s_f and s_g of `options` for f sampled at the vertices of `mesh` (see the header comment).
 EmbeddingScales hde_scales(const Mesh& mesh, const LiftSource2& source, const HdeOptions& options);
+
+/// The strength s0 whose normalised lift (s_f = s0 D/R, s_g = s0 D²/R) has lifted area
+/// κ |Ω| over `mesh` (κ > 1), by bisection on log s0 of the sampled A(s0), which increases
+/// with s0. Returns 0 when f has no derivative to lift.
+double strength_for_area_ratio(const Mesh& mesh, const LiftSource2& source, double D, double R, double kappa);
 
 /// Runs the HDE adaptation of a planar mesh. Throws InputError on bad options.
 HdeResult adapt_hde(const Mesh& mesh, const LiftSource2& source, const HdeOptions& options);

@@ -107,7 +107,7 @@ void read_boundary(const Reader& r, const json& j, Problem& p) {
 
 void read_loop(const Reader& r, const json& j, LoopSpec& s) {
   if (!j.is_object()) r.fail("adapt", "expected an object");
-  r.only_keys(j, "adapt", {"method", "target", "cycles", "norm", "hgrad", "hmin", "hmax", "strength", "scale"});
+  r.only_keys(j, "adapt", {"method", "target", "cycles", "norm", "hgrad", "hmin", "hmax", "strength", "area_ratio", "scale"});
   if (j.contains("method")) {
     const std::string m = j["method"].is_string() ? j["method"].get<std::string>() : "";
     if (m == "metric") s.method = AdaptMethod::kMetric;
@@ -120,13 +120,18 @@ void read_loop(const Reader& r, const json& j, LoopSpec& s) {
   if (j.contains("hgrad")) s.hgrad = r.number(j["hgrad"], "adapt.hgrad");
   if (j.contains("hmin")) s.hmin = r.number(j["hmin"], "adapt.hmin");
   if (j.contains("hmax")) s.hmax = r.number(j["hmax"], "adapt.hmax");
-  if (j.contains("strength")) s.strength = r.number(j["strength"], "adapt.strength");
+  if (j.contains("strength")) {
+    s.strength = r.number(j["strength"], "adapt.strength");
+    s.area_ratio = 0;  // a fixed strength replaces the area rule
+  }
+  if (j.contains("area_ratio")) s.area_ratio = r.number(j["area_ratio"], "adapt.area_ratio");
   if (j.contains("scale")) s.scale = r.number(j["scale"], "adapt.scale");
   if (!(s.target >= 3)) r.fail("adapt.target", "must be at least 3 elements");
   if (s.cycles < 0 || s.cycles > 100) r.fail("adapt.cycles", "expected 0 to 100");
   if (!(s.norm > 0)) r.fail("adapt.norm", "must be positive");
   if (s.hmin < 0 || s.hmax < 0) r.fail("adapt.hmin", "sizes must be positive");
   if (!(s.strength > 0) || s.scale < 0) r.fail("adapt.strength", "must be positive");
+  if (s.area_ratio != 0 && !(s.area_ratio > 1)) r.fail("adapt.area_ratio", "must be larger than 1");
 }
 
 }  // namespace

@@ -10,7 +10,7 @@
 ///     "boundary": [{"ref": 1, "dirichlet": 0}, {"ref": 2, "neumann": 0}, ...],
 ///     "supg": "auto",                             // "on", "off"
 ///     "adapt": {"method": "metric", "target": 4400, "cycles": 8, "norm": 2, "hgrad": 1.3,
-///               "hmin": 0, "hmax": 0.25, "strength": 0.05},        // method "hde" for HDE
+///               "hmin": 0, "hmax": 0.25, "area_ratio": 4},        // method "hde" for HDE
 ///     "exact": "..."                              // optional: e_tot is measured against it
 ///   }
 ///
@@ -33,7 +33,8 @@ struct LoopSpec {
   double hgrad = 1.3;
   double hmin = 0.0;
   double hmax = 0.0;      ///< 0: the bounding box's extent
-  double strength = 0.05;  ///< HDE's s0
+  double strength = 0.05;  ///< HDE's s0 when area_ratio is 0 (giving "strength" sets it so)
+  double area_ratio = 4;   ///< HDE's κ: s0 chosen so that the lifted area is κ |Ω|
   double scale = 0.0;     ///< HDE's s (> 0 overrides the normalised strength)
 };
 

@@ -21,7 +21,7 @@ TEST(FieldLift, ExactForAQuadraticAtVerticesAndInBetween) {
     const double x = m.point(v)[0], y = m.point(v)[1];
     f[v] = 1 + 2 * x - y + 3 * x * x - x * y + 2 * y * y;
   }
-  const FieldLift lift = field_lift_from_values(m, f);
+  const FieldLift lift(m, f);
   for (const Vec2& p : {Vec2{{0.31, 0.77}}, Vec2{{0.0, 0.5}}, Vec2{{1.0, 1.0}}, Vec2{{0.55, 0.05}}}) {
     const LiftSample s = lift.eval(p, kNone);
     EXPECT_NEAR(s.grad[0], 2 + 6 * p[0] - p[1], 1e-9);
@@ -160,6 +160,63 @@ TEST(Hde, CountMeetsTheTargetOnF2) {
   EXPECT_TRUE(check_mesh(r.mesh).ok());
 }
 
+Mesh scaled(Mesh m, double k) {
+  for (double& c : m.xyz) c *= k;
+  return m;
+}
+
+TEST(HdeScales, TheAreaRatioStrengthGivesTheAskedLiftedArea) {
+  const ExpressionLift lift(Expression::parse("tanh(60*x)-tanh(60*(x-y)-30)"));
+  const Mesh m = square_grid(20, 20);
+  const double R = 2 * std::tanh(30.0) + 0.0;  // the range of f over the vertices, within 1e-20
+  for (double kappa : {2.0, 4.0, 10.0}) {
+    const double s0 = strength_for_area_ratio(m, lift, 1.0, R, kappa);
+    ASSERT_GT(s0, 0);
+    const double area = lifted_area(m, lift, s0 / R, s0 / R);
+    EXPECT_NEAR(area / kappa, 1.0, 0.05) << "kappa " << kappa << ", s0 " << s0;
+  }
+}
+
+TEST(HdeScales, TheAreaRatioStrengthIsFreeOfUnits) {
+  // f(x) on the unit square and 1000 f(x / 10) on a square of side 10: the same normalised lift
+  HdeOptions o;
+  const ExpressionLift unit(Expression::parse("tanh(50*(sqrt((x-0.5)^2+(y-0.5)^2)-0.25))"));
+  const ExpressionLift big(Expression::parse("1000*tanh(50*(sqrt((x/10-0.5)^2+(y/10-0.5)^2)-0.25))"));
+  const EmbeddingScales a = hde_scales(square_grid(20, 20), unit, o);
+  const EmbeddingScales b = hde_scales(scaled(square_grid(20, 20), 10), big, o);
+  // s_f = s0 D / R and s_g = s0 D² / R: D is 10 times, R 1000 times larger
+  EXPECT_NEAR(b.s_f / (a.s_f * 10 / 1000), 1.0, 1e-6);
+  EXPECT_NEAR(b.s_g / (a.s_g * 100 / 1000), 1.0, 1e-6);
+}
+
+TEST(HdeScales, TheLiftedAreaSeesALayerThinnerThanTheTriangles) {
+  // a layer of width 2e-3 across a 4x4 grid (triangles 0.25 wide): the adaptive quadrature
+  // agrees with a 200x200 grid's
+  const ExpressionLift lift(Expression::parse("tanh((x - 0.43) / 0.002)"));
+  const double coarse = lifted_area(square_grid(4, 4), lift, 1e-2, 5e-3);
+  const double fine = lifted_area(square_grid(200, 200), lift, 1e-2, 5e-3);
+  EXPECT_GT(fine, 1.5);  // the layer counts
+  EXPECT_NEAR(coarse / fine, 1.0, 0.1) << coarse << " vs " << fine;
+}
+
+TEST(Hde, ASharpLayerDoesNotFloodTheFirstCycle) {
+  // The two boundary layers of width 1e-3 of the solver benchmark: with a fixed strength that
+  // suits f2 the first cycle made 70x the target; the area rule picks a lift 10x weaker.
+  const ExpressionLift lift(Expression::parse(
+      "(x - (exp((x - 1) / 0.001) - exp(-1000)) / (1 - exp(-1000))) * "
+      "(y - (exp((y - 1) / 0.001) - exp(-1000)) / (1 - exp(-1000)))"));
+  HdeOptions o;
+  o.target = 4000;
+  o.log.verbosity = 0;
+  const HdeResult r = adapt_hde(square_grid(20, 20), lift, o);
+  ASSERT_FALSE(r.cycles.empty());
+  EXPECT_LT(r.cycles.front().elements, 2 * o.target);
+  EXPECT_NEAR(r.mesh.n_triangles() / o.target, 1.0, 0.1) << r.mesh.n_triangles();
+  EXPECT_GE(r.after.in_band, 0.95);
+  EXPECT_GT(r.sigma_max, 100);  // the layers are resolved by stretched elements
+  EXPECT_TRUE(check_mesh(r.mesh).ok());
+}
+
 TEST(Hde, BadOptionsAreInputErrors) {
   const ExpressionLift lift(Expression::parse("x"));
   const Mesh m = square_grid(2, 2);
@@ -169,6 +226,9 @@ TEST(Hde, BadOptionsAreInputErrors) {
   EXPECT_THROW(adapt_hde(m, lift, o), InputError);
   o.target = 100;
   o.scale = -1;
+  EXPECT_THROW(adapt_hde(m, lift, o), InputError);
+  o.scale = 0;
+  o.area_ratio = 0.5;  // a lifted area is never smaller than the planar one
   EXPECT_THROW(adapt_hde(m, lift, o), InputError);
 }
 
