@@ -60,7 +60,10 @@ int run_solve(const SolveArgs& a) {
                 pf.name.c_str(), pf.loop.method == AdaptMethod::kMetric ? "metric" : "hde", pf.loop.target,
                 pf.loop.cycles);
   const SolveLoopResult r = solve_adapt_loop(pf, [&](const SolveCycle& c) {
-    if (a.verbose >= 1 && !a.json) std::printf("%s\n", solve_cycle_line(c).c_str());
+    if (a.verbose >= 1 && !a.json) {
+      std::printf("%s\n", solve_cycle_line(c).c_str());
+      std::fflush(stdout);  // progress shows through a pipe too
+    }
   });
   std::filesystem::create_directories(a.outdir);
   const std::string stem = (std::filesystem::path(a.outdir) / "solution").string();

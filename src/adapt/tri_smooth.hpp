@@ -203,6 +203,12 @@ OpResult Engine2<Model>::optimize_vertex(Index v, double step0) {
         const Vec2 d{{std::cos(a), std::sin(a)}};
         x = cur.x + (step / model_.local_length(cur, d)) * d;
       }
+      // planar validity first: a trial point outside the ball is not worth lifting (a field
+      // source would search its whole background for it)
+      bool inside = true;
+      for (int j = 0; j < n && inside; ++j)
+        inside = orient2d(x.v.data(), points[j].x.v.data(), points[(j + 1) % np].x.v.data()) > 0;
+      if (!inside) continue;
       const Point p = model_.make(x, cur);
       const double q = worst(p);
       if (q > q_best * (1.0 + 1e-9) && lengths_ok(p, start)) {

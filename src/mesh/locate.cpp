@@ -1,3 +1,4 @@
+#include <cstdint>
 #include "mesh/locate.hpp"
 
 #include <algorithm>
@@ -122,12 +123,19 @@ Location TriangleLocator::locate(const double* p, Index hint) const {
   // Visibility walk; the step cap guards against cycling on degenerate input.
   const Index max_steps = 64 + 4 * static_cast<Index>(std::sqrt(static_cast<double>(nt))) + nt / 64;
   Index came_from = kNone;
+  std::uint32_t rng = 2463534242u;
   for (Index step = 0; step < max_steps; ++step) {
     const Index* v = &tri_[3 * t];
     int exit_side = -1;
-    // Try the sides in a rotating order starting after the entry side, to avoid cycles.
+    // Try the sides from a pseudo-random first one (a remembering stochastic walk): a fixed
+    // order can cycle for ever on a non-Delaunay mesh (thin triangles around a point), a
+    // random one reaches the point with probability 1 (Devillers, Pion, Teillaud).
+    rng ^= rng << 13;
+    rng ^= rng >> 17;
+    rng ^= rng << 5;
+    const int first = static_cast<int>(rng % 3);
     for (int k = 0; k < 3; ++k) {
-      const int i = (k + step) % 3;
+      const int i = (k + first) % 3;
       const Index slot = 3 * t + i;
       if (came_from != kNone && adj_.neighbor[slot] == came_from) continue;
       const double* a = &xyz_[2 * v[(i + 1) % 3]];
@@ -142,7 +150,19 @@ Location TriangleLocator::locate(const double* p, Index hint) const {
       return loc;
     }
     const Index nb = adj_.neighbor[3 * t + exit_side];
-    if (nb == kNone) return nearest(p);  // outside across the boundary, or a concave pocket
+    if (nb == kNone) {
+      // Outside across the boundary: a round-off outside (a point on the boundary of another
+      // mesh of the same domain) is clamped here; anything farther, or a concave pocket, is
+      // left to the bucket search.
+      const double* a = &xyz_[2 * v[(exit_side + 1) % 3]];
+      const double* b = &xyz_[2 * v[(exit_side + 2) % 3]];
+      const double ex = b[0] - a[0], ey = b[1] - a[1];
+      const double len2 = ex * ex + ey * ey;
+      const double u = len2 > 0 ? ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / len2 : -1.0;
+      const double dist = len2 > 0 ? std::fabs((p[0] - a[0]) * ey - (p[1] - a[1]) * ex) / std::sqrt(len2) : 1e300;
+      if (u >= 0 && u <= 1 && dist <= 1e-10 * std::sqrt(len2)) return clamp_to(t, p);
+      return nearest(p);
+    }
     came_from = 3 * t + exit_side;
     t = nb / 3;
   }

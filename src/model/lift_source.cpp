@@ -63,6 +63,15 @@ FieldLift::FieldLift(const Mesh& mesh, std::vector<double> values, std::vector<d
   }
 }
 
+void FieldLift::linear_cell(Index cell, LiftedCorner* corners) const {
+  for (int k = 0; k < 3; ++k) {
+    const size_t v = static_cast<size_t>(tri_[3 * static_cast<size_t>(cell) + k]);
+    corners[k].x = Vec2{{xyz_[2 * v], xyz_[2 * v + 1]}};
+    corners[k].f = f_[v];
+    corners[k].g = Vec2{{g_[2 * v], g_[2 * v + 1]}};
+  }
+}
+
 LiftSample FieldLift::eval(const Vec2& p, Index hint) const {
   const Location loc = locator_.locate(p.v.data(), hint);
   ANISO_CHECK(loc.triangle != kNone, "point location failed on the field's mesh");

@@ -18,13 +18,24 @@ struct LiftSample {
   double f = 0;
   Vec2 grad;
   Sym2 hess;
-  Index hint = kNone;  ///< for the next query near this point
+  Index hint = kNone;  ///< for the next query near this point; for a P1 source, the cell holding it
+};
+
+/// A corner of a cell of a piecewise-linear lift: position, f and ∇f there.
+struct LiftedCorner {
+  Vec2 x;
+  double f = 0;
+  Vec2 g;
 };
 
 class LiftSource2 {
  public:
   virtual ~LiftSource2() = default;
   virtual LiftSample eval(const Vec2& p, Index hint) const = 0;
+  /// Cells over which f and ∇f are linear, so that the lifted surface is the union of the
+  /// lifted triangles of their corners (a P1 field); 0 for a smooth source.
+  virtual Index n_linear_cells() const { return 0; }
+  virtual void linear_cell(Index /*cell*/, LiftedCorner* /*corners*/) const {}
   /// A length below which the lift is linear near the sample with this hint (0: no such
   /// length, the source is smooth everywhere). Sampling a lifted edge finer is wasted work.
   virtual double linear_size(Index /*hint*/) const { return 0.0; }
@@ -55,6 +66,8 @@ class FieldLift final : public LiftSource2 {
   FieldLift(const FieldLift&) = delete;
   FieldLift& operator=(const FieldLift&) = delete;
   LiftSample eval(const Vec2& p, Index hint) const override;
+  Index n_linear_cells() const override { return static_cast<Index>(tri_.size() / 3); }
+  void linear_cell(Index cell, LiftedCorner* corners) const override;
   /// The shortest edge of the background triangle `hint`: inside it f, ∇f and H are linear.
   double linear_size(Index hint) const override { return hint >= 0 ? shortest_edge_[hint] : 0.0; }
   /// A triangle of the background that holds vertex v (a hint for it).

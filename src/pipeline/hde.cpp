@@ -42,7 +42,7 @@ double area_density(const LiftSample& s, double s_f, double s_g) {
 /// integrated by its edge midpoints (weight a third of its area each: exact for quadratics),
 /// unless the densities √det G (at the scales s_f, s_g) at its corners and midpoints differ by
 /// more than a factor 2: then it is cut in 4 again (the midpoints become corners), down to 8 more
-/// levels (a 512th of the triangle's side) or to the source's linear size. Calls
+/// levels (a 512th of the triangle's side) or to a piece inside one cell of a P1 source. Calls
 /// visit(weight, sample) at the quadrature points. A start mesh whose triangles are much wider
 /// than a layer sees the layer this way, not only its tail: an area measured on the tail asks for
 /// a lift many times too strong, and the first cycle then floods the layer with elements.
@@ -84,8 +84,10 @@ class LiftQuadrature {
     const Node ab = node(0.5 * (a.x + b.x)), bc = node(0.5 * (b.x + c.x)), ca = node(0.5 * (c.x + a.x));
     const double lo = std::min({a.density, b.density, c.density, ab.density, bc.density, ca.density});
     const double hi = std::max({a.density, b.density, c.density, ab.density, bc.density, ca.density});
-    const double linear = source_.linear_size(a.s.hint);
-    const bool resolved = !(hi > 2 * lo) || (linear > 0 && norm(b.x - a.x) < linear);
+    // a P1 source is linear inside each of its cells: a piece whose corners lie in one cell
+    // (a convex one) is integrated well by its midpoints
+    const bool one_cell = a.s.hint >= 0 && a.s.hint == b.s.hint && a.s.hint == c.s.hint;
+    const bool resolved = !(hi > 2 * lo) || one_cell;
     if (depth == 0 || resolved) {
       visit_(area / 3, ab.s);
       visit_(area / 3, bc.s);
@@ -123,20 +125,77 @@ Sym2 lift_part(const LiftSample& s, double s_f, double s_g) {
   return p;
 }
 
-/// s0 with A(s0) = κ |Ω| on samples refined for the lift at s_ref (see strength_for_area_ratio).
-double solve_area_ratio(const Mesh& mesh, const LiftSource2& source, double D, double R, double kappa, double s_ref) {
+/// The lifted area as a function of s0: planar area + Σ w (√(1 + tr s0² + dt s0⁴) − 1).
+struct AreaTerms {
   std::vector<double> w, tr, dt;
   double planar = 0;
-  // s_ref < 0: no refinement (scales 0 make every density 1)
-  const double rf = s_ref > 0 ? s_ref * D / R : 0, rg = s_ref > 0 ? s_ref * D * D / R : 0;
-  for_each_lift_sample(mesh, source, rf, rg, [&](double wt, const LiftSample& s) {
-    const Sym2 p = lift_part(s, D / R, D * D / R);
-    planar += wt;
-    if (!(p.m[0] + p.m[2] > 0) || !std::isfinite(p.m[0] + p.m[2])) return;
-    w.push_back(wt);
-    tr.push_back(p.m[0] + p.m[2]);
-    dt.push_back(std::max(0.0, p.m[0] * p.m[2] - p.m[1] * p.m[1]));
-  });
+  void add(double weight, double c1, double c2) {
+    planar += weight;
+    if (!(c1 > 0) || !std::isfinite(c1) || !std::isfinite(c2)) return;
+    w.push_back(weight);
+    tr.push_back(c1);
+    dt.push_back(std::max(0.0, c2));
+  }
+};
+
+/// The lifted triangle of a cell of a piecewise-linear lift with scales (s_f, s_g) = s0 (a, b):
+/// with u, v its lifted edge vectors, det Gram(u, v) = c0 + c1 s0² + c2 s0⁴ (c0 from the planar
+/// parts, c2 from the lifted ones). Returns c0 and sets c1, c2.
+double cell_gram(const LiftedCorner* k, double a, double b, double* c1, double* c2) {
+  double pu[2], pv[2], lu[3], lv[3];
+  for (int d = 0; d < 2; ++d) {
+    pu[d] = k[1].x[d] - k[0].x[d];
+    pv[d] = k[2].x[d] - k[0].x[d];
+  }
+  lu[0] = a * (k[1].f - k[0].f);
+  lv[0] = a * (k[2].f - k[0].f);
+  for (int d = 0; d < 2; ++d) {
+    lu[1 + d] = b * (k[1].g[d] - k[0].g[d]);
+    lv[1 + d] = b * (k[2].g[d] - k[0].g[d]);
+  }
+  const double Puu = pu[0] * pu[0] + pu[1] * pu[1], Pvv = pv[0] * pv[0] + pv[1] * pv[1], Puv = pu[0] * pv[0] + pu[1] * pv[1];
+  double Luu = 0, Lvv = 0, Luv = 0;
+  for (int d = 0; d < 3; ++d) {
+    Luu += lu[d] * lu[d];
+    Lvv += lv[d] * lv[d];
+    Luv += lu[d] * lv[d];
+  }
+  *c1 = Puu * Lvv + Luu * Pvv - 2 * Puv * Luv;
+  *c2 = Luu * Lvv - Luv * Luv;
+  return Puu * Pvv - Puv * Puv;
+}
+
+/// The area terms of a piecewise-linear source: its lifted surface is exactly the union of its
+/// lifted cells, so their Gram areas are its area (no quadrature; and consistent with the
+/// chords the model measures, which a quadrature of the interpolated recovered Hessian is not).
+AreaTerms linear_cell_terms(const LiftSource2& source, double a, double b) {
+  AreaTerms t;
+  LiftedCorner k[3];
+  for (Index c = 0; c < source.n_linear_cells(); ++c) {
+    source.linear_cell(c, k);
+    double c1, c2;
+    const double c0 = cell_gram(k, a, b, &c1, &c2);
+    if (!(c0 > 0)) continue;
+    t.add(0.5 * std::sqrt(c0), c1 / c0, c2 / c0);  // ½√(c0 + c1 s² + c2 s⁴) = ½√c0 √(1 + ...)
+  }
+  return t;
+}
+
+/// s0 with A(s0) = κ |Ω| on samples refined for the lift at s_ref (see strength_for_area_ratio).
+double solve_area_ratio(const Mesh& mesh, const LiftSource2& source, double D, double R, double kappa, double s_ref) {
+  AreaTerms terms;
+  if (source.n_linear_cells() > 0) {
+    terms = linear_cell_terms(source, D / R, D * D / R);
+  } else {
+    // s_ref < 0: no refinement (scales 0 make every density 1)
+    const double rf = s_ref > 0 ? s_ref * D / R : 0, rg = s_ref > 0 ? s_ref * D * D / R : 0;
+    for_each_lift_sample(mesh, source, rf, rg, [&](double wt, const LiftSample& s) {
+      const Sym2 p = lift_part(s, D / R, D * D / R);
+      terms.add(wt, p.m[0] + p.m[2], p.m[0] * p.m[2] - p.m[1] * p.m[1]);
+    });
+  }
+  const std::vector<double>&w = terms.w, &tr = terms.tr, &dt = terms.dt;
+  const double planar = terms.planar;
   if (w.empty() || !(planar > 0)) return 0;
   const double want = kappa * planar;
   // A(s) and dA/ds in one sweep
@@ -171,6 +230,12 @@ double solve_area_ratio(const Mesh& mesh, const LiftSource2& source, double D, d
 }  // namespace
 
 double lifted_area(const Mesh& mesh, const LiftSource2& source, double s_f, double s_g) {
+  if (source.n_linear_cells() > 0) {
+    const AreaTerms t = linear_cell_terms(source, s_f, s_g);  // at s0 = 1
+    double area = t.planar;
+    for (size_t i = 0; i < t.w.size(); ++i) area += t.w[i] * (std::sqrt(1 + t.tr[i] + t.dt[i]) - 1);
+    return area;
+  }
   double area = 0;
   for_each_lift_sample(mesh, source, s_f, s_g, [&](double w, const LiftSample& s) { area += w * area_density(s, s_f, s_g); });
   return area;
@@ -182,6 +247,7 @@ double strength_for_area_ratio(const Mesh& mesh, const LiftSource2& source, doub
   // are refined where the lift at the current guess s0 varies (LiftQuadrature): twice, from a
   // guess on the unrefined samples, which overestimates s0 when they miss a layer's core.
   double s0 = solve_area_ratio(mesh, source, D, R, kappa, -1);
+  if (source.n_linear_cells() > 0) return s0;  // exact already
   for (int round = 0; round < 2 && s0 > 0; ++round) {
     const double next = solve_area_ratio(mesh, source, D, R, kappa, s0);
     const bool settled = std::fabs(std::log(next / s0)) < 0.1;
@@ -271,8 +337,12 @@ HdeResult adapt_hde(const Mesh& start, const LiftSource2& source, const HdeOptio
     sc.min_size = opt.hmin;
     EmbeddingModel2 model(source, sc);
     TriMesh tm = TriMesh::from_mesh(mesh);
+    EmbeddedPoint2 previous;  // its hint starts the next vertex's point location
     for (Index v = 0; v < tm.vertex_capacity(); ++v)
-      if (tm.alive_vertex(v)) model.store(v, model.make(tm.point(v), EmbeddedPoint2{}));
+      if (tm.alive_vertex(v)) {
+        previous = model.make(tm.point(v), previous);
+        model.store(v, previous);
+      }
     const AdaptOptions2 ao =
         driver_options(BoundaryOptions{opt.angle_deg, opt.detect_angles, opt.hausd}, opt.log, opt.check_each_phase);
     const AdaptResult2 r = adapt_2d(tm, model, ao);

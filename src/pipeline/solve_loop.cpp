@@ -67,23 +67,41 @@ Mesh next_by_metric(const Mesh& mesh, const RecoveredDerivatives& d, const LoopS
   return std::move(r.mesh);
 }
 
-/// Scales down the vectors of `v` (stride k) whose norm passes the q-quantile of all the norms,
-/// to that quantile: a singularity of the solution (a corner where the Dirichlet data jump)
-/// makes recovered derivatives blow up at a few vertices, and the lift would spend every element
-/// there.
-void clip_to_quantile(std::vector<double>& v, int k, double q) {
+/// Scales down the vectors of `v` (stride k) whose norm passes the value exceeded on a fraction
+/// `share` of the domain's area (each vertex standing for a third of its ball) to that value. A
+/// singularity of the solution (a corner where the Dirichlet data jump) makes recovered
+/// derivatives grow without bound as the mesh refines there, and the lift would spend every
+/// element on it; weighting by area rather than counting vertices keeps the cap from rising
+/// with the number of vertices the singularity has already attracted.
+void clip_to_area_quantile(const Mesh& mesh, std::vector<double>& v, int k, double share) {
   const size_t n = v.size() / k;
   if (n == 0) return;
+  std::vector<double> weight(n, 0.0);
+  double total = 0;
+  for (Index t = 0; t < mesh.n_triangles(); ++t) {
+    const Index* tv = &mesh.triangles[3 * static_cast<size_t>(t)];
+    const double* p = mesh.point(tv[0]);
+    const double* q = mesh.point(tv[1]);
+    const double* r = mesh.point(tv[2]);
+    const double area = 0.5 * std::fabs((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]));
+    for (int c = 0; c < 3; ++c) weight[tv[c]] += area / 3;
+    total += area;
+  }
+  std::vector<std::pair<double, double>> by_norm(n);  // (norm, area)
   std::vector<double> norms(n);
   for (size_t i = 0; i < n; ++i) {
     double s = 0;
     for (int c = 0; c < k; ++c) s += v[k * i + c] * v[k * i + c];
     norms[i] = std::sqrt(s);
+    by_norm[i] = {norms[i], weight[i]};
   }
-  std::vector<double> sorted = norms;
-  const size_t at = std::min(n - 1, static_cast<size_t>(q * static_cast<double>(n)));
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(at), sorted.end());
-  const double cap = sorted[at];
+  std::sort(by_norm.begin(), by_norm.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  double above = 0, cap = by_norm.front().first;
+  for (const auto& [value, area] : by_norm) {
+    cap = value;
+    above += area;
+    if (above >= share * total) break;
+  }
   for (size_t i = 0; i < n; ++i)
     if (norms[i] > cap && norms[i] > 0)
       for (int c = 0; c < k; ++c) v[k * i + c] *= cap / norms[i];
@@ -93,8 +111,8 @@ void clip_to_quantile(std::vector<double>& v, int k, double q) {
 Mesh next_by_hde(const Mesh& mesh, const std::vector<double>& u, RecoveredDerivatives& d, const LoopSpec& loop,
                  double requested, SolveCycle& cy) {
   Stopwatch sw;
-  clip_to_quantile(d.gradient, 2, 0.99);
-  clip_to_quantile(d.hessian, 3, 0.99);
+  clip_to_area_quantile(mesh, d.gradient, 2, 1e-3);
+  clip_to_area_quantile(mesh, d.hessian, 3, 1e-3);
   const FieldLift lift(mesh, u, std::move(d.gradient), std::move(d.hessian));
   HdeOptions ho;
   ho.target = requested;

@@ -12,6 +12,24 @@ for f in solution.mesh solution.sol solution.vtu report.json; do [ -s "$W/bl/$f"
 grep -q "SolAtVertices" "$W/bl/solution.sol" && pass "u written as a .sol" || fail "solution.sol content"
 expect_rc 0 "convection-diffusion, 2 cycles to 1000" "$ANISO" solve "$SRC/examples/convection_diffusion.json" -o "$W/cd" --cycles 2 --target 1000 -v 0
 
+# HDE in the loop. The convection-diffusion data jump at the corner (0, 1): the recovered
+# derivatives grow there with every refinement. The loop must neither crash, nor meet a singular
+# system, nor let the count run away.
+for spec in "cd|convection_diffusion" "bl|boundary_layers"; do
+  name=${spec%%|*}; file=${spec#*|}
+  # exit 1 (a count outside 15%) is allowed here; a solver failure is not (the report's "unmet")
+  "$ANISO" solve "$SRC/examples/$file.json" --method hde -o "$W/hde_$name" --cycles 4 --target 1500 --json >"$W/out" 2>"$W/err"
+  rc=$?; [ $rc -le 1 ] || fail "$name by HDE: exit $rc: $(cat "$W/err")"
+  $PY - "$W/out" <<'PY' && pass "$name by HDE: every cycle solved, count within 30%, sane elements" || fail "$name by HDE: $(head -c 600 "$W/out")"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert "unmet" not in r, r["unmet"]
+assert abs(r["elements"] / 1500 - 1) < 0.3, r["elements"]
+assert r["sigma_max"] < 1e6, r["sigma_max"]
+assert all(abs(c["elements"] / 1500 - 1) < 1.0 for c in r["cycles"][1:]), [c["elements"] for c in r["cycles"]]
+PY
+done
+
 # bad problem files: exit 2, one line naming the file and the key, nothing written
 bad() {  # NAME EXPECTED-TEXT JSON
   printf '%s\n' "$3" >"$W/$1.json"

@@ -1,9 +1,14 @@
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+#include <cstdint>
+
 #include "fixtures.hpp"
 #include "mesh/adjacency.hpp"
 #include "mesh/check.hpp"
 #include "mesh/generate.hpp"
+#include "mesh/locate.hpp"
 
 namespace aniso {
 namespace {
@@ -80,6 +85,50 @@ TEST(CheckMesh, FindsANonManifoldEdge) {
   const MeshCheck c = check_mesh(m, {false, false, 20});
   EXPECT_FALSE(c.ok());
   EXPECT_NE(c.summary().find("non-manifold"), std::string::npos) << c.summary();
+}
+
+// A grid squeezed towards x = 0 (x = s⁴): triangles of aspect up to ~10⁵ near the left side.
+Mesh graded_grid(int n) {
+  Mesh m = square_grid(n, n);
+  for (Index v = 0; v < m.n_vertices(); ++v) m.xyz[2 * v] = std::pow(m.xyz[2 * v], 4);
+  return m;
+}
+
+std::array<double, 2> at(const Mesh& m, const Location& loc) {
+  std::array<double, 2> q{0, 0};
+  for (int c = 0; c < 3; ++c)
+    for (int d = 0; d < 2; ++d) q[d] += loc.bary[c] * m.xyz[2 * m.triangles[3 * loc.triangle + c] + d];
+  return q;
+}
+
+TEST(TriangleLocator, FindsEveryPointOfAGradedMeshFromAFarHint) {
+  const Mesh m = graded_grid(60);
+  const TriangleLocator loc(m.xyz, m.triangles);
+  std::uint32_t r = 12345;
+  auto uniform = [&] {
+    r = r * 1664525u + 1013904223u;
+    return (r >> 8) / 16777216.0;
+  };
+  for (int k = 0; k < 2000; ++k) {
+    const double p[2] = {std::pow(uniform(), 4), uniform()};
+    const Location l = loc.locate(p, m.n_triangles() - 1 - (k % 7));  // hints on the far right
+    ASSERT_NE(l.triangle, kNone);
+    EXPECT_TRUE(l.inside) << p[0] << " " << p[1];
+    const auto q = at(m, l);
+    EXPECT_NEAR(q[0], p[0], 1e-12);
+    EXPECT_NEAR(q[1], p[1], 1e-12);
+  }
+}
+
+TEST(TriangleLocator, ARoundOffOutsideTheBoundaryLandsOnIt) {
+  const Mesh m = graded_grid(20);
+  const TriangleLocator loc(m.xyz, m.triangles);
+  const double p[2] = {-1e-17, 0.4321};  // a round-off left of x = 0
+  const Location l = loc.locate(p, m.n_triangles() / 2);
+  ASSERT_NE(l.triangle, kNone);
+  const auto q = at(m, l);
+  EXPECT_NEAR(q[0], 0.0, 1e-15);
+  EXPECT_NEAR(q[1], 0.4321, 1e-12);
 }
 
 }  // namespace

@@ -146,7 +146,7 @@ TEST_P(PlaneStretching, InteriorElementsCarryTheLiftsAnisotropy) {
   EXPECT_NEAR(r.mesh.n_triangles() / o.target, 1.0, 0.15);
 }
 
-INSTANTIATE_TEST_SUITE_P(Slopes, PlaneStretching, ::testing::Values(4.0, 10.0, 25.0));
+INSTANTIATE_TEST_SUITE_P(Slopes, PlaneStretching, ::testing::Values(1.0, 2.0, 4.0, 10.0, 25.0));
 
 TEST(Hde, CountMeetsTheTargetOnF2) {
   const ExpressionLift lift(Expression::parse("tanh(60*x)-tanh(60*(x-y)-30)"));
@@ -197,6 +197,19 @@ TEST(HdeScales, TheLiftedAreaSeesALayerThinnerThanTheTriangles) {
   const double fine = lifted_area(square_grid(200, 200), lift, 1e-2, 5e-3);
   EXPECT_GT(fine, 1.5);  // the layer counts
   EXPECT_NEAR(coarse / fine, 1.0, 0.1) << coarse << " vs " << fine;
+}
+
+TEST(HdeScales, AFieldsLiftedAreaIsThatOfItsLiftedTriangles) {
+  // f = 3x + y sampled on a grid: recovery is exact, the lift (x, y, s f, 3s, s) is a plane
+  // of area √(1 + 10 s²) over the unit square, whatever the mesh
+  Mesh m = square_grid(7, 5);
+  std::vector<double> f(m.n_vertices());
+  for (Index v = 0; v < m.n_vertices(); ++v) f[v] = 3 * m.xyz[2 * v] + m.xyz[2 * v + 1];
+  const FieldLift lift(m, f);
+  EXPECT_NEAR(lifted_area(m, lift, 0.7, 5.0), std::sqrt(1 + 10 * 0.49), 1e-12);
+  // and the area rule solves for that area: s0 with √(1 + 10 (s0 D/R)²) = κ, D = 1, R = 4
+  const double s0 = strength_for_area_ratio(m, lift, 1.0, 4.0, 3.0);
+  EXPECT_NEAR(std::sqrt(1 + 10 * (s0 / 4) * (s0 / 4)), 3.0, 1e-6);
 }
 
 TEST(Hde, ASharpLayerDoesNotFloodTheFirstCycle) {
