@@ -42,6 +42,13 @@ aniso_run() {
   $PY -c "import json; r=json.load(open('$W/a.json')); print(r['after']['elements'], r['seconds_total'])"
 }
 
+# hde_run START N FUNCTION OUT.mesh [OPTIONS...]: aniso hde (4 cycles); prints "elements seconds"
+hde_run() {
+  local start=$1 n=$2 fn=$3 mesh=$4; shift 4
+  "$ANISO" hde "$W/$start.mesh" --function "$fn" --target "$n" -o "$mesh" --json -v -1 "$@" >"$W/h.json" 2>"$W/h.err" || [ $? -eq 1 ]
+  $PY -c "import json; r=json.load(open('$W/h.json')); print(r['after']['elements'], r['seconds_total'])"
+}
+
 # bamg_run WHICH START TARGET OUT.mesh: tunes err until the count is within 5% of TARGET (at most 18
 # runs; the closest run is kept); prints "elements seconds err runs"
 bamg_run() {
@@ -92,7 +99,8 @@ PYEOF
   echo "BAMG's defaults include a gradation ratio 1.8 and a metric of the *relative* error |H|/max(cutoff, |f|) of f rescaled to [0, 1];"
   echo "on f2 its count after 5 cycles is neither monotone nor smooth in err (err = 3.7037037037037035e-4 gives 1109 triangles,"
   echo "3.703703703703702e-4 gives 1444), so the row keeps the closest of up to 18 tuning runs, which may miss the 5% window."
-  echo "Aniso's default gradation is MMG's 1.3; rows with BAMG's 1.8 are given too."
+  echo "Aniso's default gradation is MMG's 1.3; rows with BAMG's 1.8 are given too. HDE rows: \`aniso hde START --function F --target N\`"
+  echo "(4 cycles; the lift's strength chosen so that the lifted area is 4 times the planar one, or fixed by \`--strength\`), no metric."
 } >"$out"
 
 for spec in "f2|$F2|tanh-2d|1" "circle front tanh(50(r − 0.25))|$CIRCLE|circle-2d|2"; do
@@ -116,6 +124,12 @@ for spec in "f2|$F2|tanh-2d|1" "circle front tanh(50(r − 0.25))|$CIRCLE|circle
     row "Aniso from 20x20, \`--hgrad 1.8\` (BAMG's default ratio)" "$fn" "$case_" "$W/ag.mesh" "$sg"
     read -r nl sl <<<"$(aniso_run s20 $n "$fn" "$W/al.mesh" --hgrad 1.8 --error-norm linf)"
     row "Aniso from 20x20, \`--hgrad 1.8 --error-norm linf\`" "$fn" "$case_" "$W/al.mesh" "$sl"
+    read -r nh sh <<<"$(hde_run s20 $n "$fn" "$W/h20.mesh")"
+    row "Aniso HDE from 20x20 (\`aniso hde --target $n\`, area ratio 4)" "$fn" "$case_" "$W/h20.mesh" "$sh"
+    for s0 in 0.05 0.5; do
+      read -r nh sh <<<"$(hde_run s20 $n "$fn" "$W/h20.mesh" --strength $s0)"
+      row "Aniso HDE from 20x20, \`--strength $s0\`" "$fn" "$case_" "$W/h20.mesh" "$sh"
+    done
     read -r nc sc ec rc <<<"$(bamg_run "$which" s20 "$na" "$W/b20.mesh")"
     row "BAMG from 20x20 (err $(printf %.3g "$ec"), $rc tuning runs)" "$fn" "$case_" "$W/b20.mesh" "$sc"
     read -r nd sd ed rd <<<"$(bamg_run "$which" s100 "$na" "$W/b100.mesh")"

@@ -61,12 +61,13 @@ OpResult Engine2<Model>::split_edge(Index t, int i, double fraction, Index* new_
       new_q = std::min(new_q, std::min(model_.quality(pd, pb, pm), model_.quality(pd, pm, pa)));
     }
     if (new_q < opt_.split_quality_ratio * old_q) return OpResult::kRejectedQuality;
-    // Below the floor a split may at most halve the worst quality: otherwise splits of the long
-    // edges of a bad triangle cascade, each child up to 20 times worse than its parent, down to
-    // slivers of height 1e-20 that no solver can use (seen with lifts from recovered derivatives
-    // near a singularity). Refining a coarse start in a strongly anisotropic metric keeps the
-    // quality of its children within this (they have the parent's shape).
-    if (new_q < opt_.quality_floor && new_q < 0.5 * old_q) return OpResult::kRejectedQuality;
+    // Far below the floor a split may at most halve the worst quality: otherwise splits of the
+    // long edges of a bad triangle cascade, each child up to 20 times worse than its parent, down
+    // to slivers of height 1e-20 that no solver can use (seen with lifts from recovered
+    // derivatives near a singularity). Refining a coarse start in a strongly anisotropic metric
+    // keeps its children's quality within this (they have the parent's shape); at the floor
+    // itself the rule cost the boundary-layer solve loop 22% of its accuracy.
+    if (new_q < 0.1 * opt_.quality_floor && new_q < 0.5 * old_q) return OpResult::kRejectedQuality;
   }
   // A curved boundary point can push across other triangles of a's or b's ball; those keep
   // their vertices, so only the two (or four) triangles above change: checked.

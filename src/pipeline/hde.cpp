@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "fem/norms.hpp"
 #include "mesh/check.hpp"
+#include "mesh/measure.hpp"
 
 namespace aniso {
 
@@ -289,16 +290,6 @@ EmbeddingScales hde_scales(const Mesh& mesh, const LiftSource2& source, const Hd
 }
 
 namespace {
-
-double planar_area(const Mesh& mesh) {
-  double a = 0;
-  for (Index t = 0; t < mesh.n_triangles(); ++t) {
-    const Vec2 p = Vec2::load(mesh.point(mesh.triangles[3 * t]));
-    a += std::fabs(0.5 * cross(Vec2::load(mesh.point(mesh.triangles[3 * t + 1])) - p,
-                               Vec2::load(mesh.point(mesh.triangles[3 * t + 2])) - p));
-  }
-  return a;
-}
 
 void check_options(const HdeOptions& o) {
   if (o.scale < 0 || !std::isfinite(o.scale)) throw InputError("--scale", 0, "must be positive");

@@ -14,9 +14,8 @@
 /// elements go to the features (about 1 − 1/κ).
 ///
 /// Length. `length` > 0 fixes L. Otherwise L comes from the target count N and the lifted area
-/// A = ∫ √det G dx (G the induced metric, sampled from the source on every triangle subdivided
-/// 4 × 4): L = √(4A / (√3 N)), the side of N equilateral triangles covering A; A is measured again
-/// on each cycle's mesh, so later cycles correct the count.
+/// A = ∫ √det G dx (G the induced metric; see lifted_area): L = √(4A / (√3 N)), the side of N
+/// equilateral triangles covering A, corrected on each cycle by √(obtained / asked).
 #include <limits>
 #include <string>
 #include <vector>
@@ -68,7 +67,9 @@ struct HdeResult {
   std::string unmet;  ///< empty when the last cycle's operators settled with ≥ 95% edges in band
 };
 
-/// The lifted area ∫ √det G dx over the triangles of `mesh` (sampled from `source`).
+/// The lifted area ∫ √det G dx: over the triangles of `mesh` by adaptive quadrature of the
+/// source, or, for a piecewise-linear source (a P1 field), exactly as the sum of the areas of its
+/// own lifted triangles.
 double lifted_area(const Mesh& mesh, const LiftSource2& source, double s_f, double s_g);
 
 /// s_f and s_g of `options` for f sampled at the vertices of `mesh` (see the header comment).

@@ -14,6 +14,7 @@
 #include "fem/solve.hpp"
 #include "fem/transfer.hpp"
 #include "metric/hessian_metric.hpp"
+#include "mesh/measure.hpp"
 #include "metric/recovery.hpp"
 #include "model/lift_source.hpp"
 #include "pipeline/hde.hpp"
@@ -29,10 +30,7 @@ double l2_difference(const Mesh& mesh, const std::vector<double>& a, const std::
   double s = 0;
   for (Index t = 0; t < mesh.n_triangles(); ++t) {
     const Index* v = &mesh.triangles[3 * static_cast<size_t>(t)];
-    const double* p = mesh.point(v[0]);
-    const double* q = mesh.point(v[1]);
-    const double* r = mesh.point(v[2]);
-    const double area = 0.5 * std::fabs((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]));
+    const double area = triangle_area(mesh, t);
     double d[3], sum = 0, sq = 0;
     for (int k = 0; k < 3; ++k) {
       d[k] = a[v[k]] - b[v[k]];
@@ -80,10 +78,7 @@ void clip_to_area_quantile(const Mesh& mesh, std::vector<double>& v, int k, doub
   double total = 0;
   for (Index t = 0; t < mesh.n_triangles(); ++t) {
     const Index* tv = &mesh.triangles[3 * static_cast<size_t>(t)];
-    const double* p = mesh.point(tv[0]);
-    const double* q = mesh.point(tv[1]);
-    const double* r = mesh.point(tv[2]);
-    const double area = 0.5 * std::fabs((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]));
+    const double area = triangle_area(mesh, t);
     for (int c = 0; c < 3; ++c) weight[tv[c]] += area / 3;
     total += area;
   }
