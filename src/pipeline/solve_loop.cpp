@@ -114,7 +114,7 @@ Mesh next_by_hde(const Mesh& mesh, const std::vector<double>& u, RecoveredDeriva
   ho.strength = loop.strength;
   ho.area_ratio = loop.area_ratio;
   ho.scale = loop.scale;
-  ho.cycles = 2;  // the second one corrects the count for this lift (see adapt_hde)
+  ho.cycles = 3;  // the later ones correct the count for this lift (see adapt_hde)
   // recovered derivatives are noisy where the mesh does not resolve u yet: keep the sizes above
   // the problem's hmin, or 1e-5 of the domain, so that noise cannot ask for slivers
   ho.hmin = loop.hmin > 0 ? loop.hmin : 1e-5;
