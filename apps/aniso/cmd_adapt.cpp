@@ -137,12 +137,12 @@ int run_adapt(AdaptArgs& a) {
   for (auto& p : res.times.phases()) times.add(p.first, p.second);
 
   if (a.json) {
-    nlohmann::json j = adapt_report_json(res, times, total.seconds());
+    nlohmann::json j = adapt_report_json(adapt_run(res), times, total.seconds());
     j["input"] = a.input;
     j["output"] = a.output;
     std::printf("%s\n", j.dump().c_str());
   } else if (a.verbose >= 0) {
-    std::printf("%s", adapt_report_text(res, times, total.seconds(), a.input, a.output).c_str());
+    std::printf("%s", adapt_report_text(adapt_run(res), times, total.seconds(), a.input, a.output).c_str());
   }
   if (!res.unmet.empty()) {
     std::fprintf(stderr, "aniso: targets not fully met: %s\n", res.unmet.c_str());

@@ -71,7 +71,7 @@ int run_demo(const DemoArgs& a) {
   so.title = "aniso demo: circular boundary layer, " + std::to_string(res.mesh.n_triangles()) + " triangles";
   write_svg(batch.add(stem + ".svg"), res.mesh, q, so);
   batch.commit();
-  std::printf("%s", adapt_report_text(res, times, total.seconds(), "demo cycle input", stem + ".mesh").c_str());
+  std::printf("%s", adapt_report_text(adapt_run(res), times, total.seconds(), "demo cycle input", stem + ".mesh").c_str());
   std::printf("wrote %s.mesh, %s.sol, %s.vtu, %s.svg\n", stem.c_str(), stem.c_str(), stem.c_str(), stem.c_str());
   return res.unmet.empty() ? kDone : kUnmet;
 }

@@ -6,7 +6,7 @@ namespace aniso::cli {
 
 nlohmann::json summary_json(const MeshSummary& s) { return nlohmann::json::parse(s.json()); }
 
-nlohmann::json adapt_report_json(const AdaptMeshResult& r, const PhaseTimes& times, double total_seconds) {
+nlohmann::json adapt_report_json(const AdaptRun& r, const PhaseTimes& times, double total_seconds) {
   nlohmann::json j;
   j["before"] = summary_json(r.before);
   j["after"] = summary_json(r.after);
@@ -14,24 +14,20 @@ nlohmann::json adapt_report_json(const AdaptMeshResult& r, const PhaseTimes& tim
   for (const auto& p : times.phases()) t[p.first] = p.second;
   j["seconds"] = t;
   j["seconds_total"] = total_seconds;
-  j["passes"] = r.engine.passes;
-  j["converged"] = r.engine.converged;
-  j["operations"] = {{"split", r.engine.split.applied()},
-                     {"collapse", r.engine.collapse.applied()},
-                     {"swap", r.engine.swap.applied()},
-                     {"smooth", r.engine.smooth.applied()}};
+  j["passes"] = r.passes;
+  j["converged"] = r.converged;
+  j["operations"] = {{"split", r.split}, {"collapse", r.collapse}, {"swap", r.swap}, {"smooth", r.smooth}};
   j["targets_met"] = r.unmet.empty();
   if (!r.unmet.empty()) j["unmet"] = r.unmet;
   return j;
 }
 
-std::string adapt_report_text(const AdaptMeshResult& r, const PhaseTimes& times, double total_seconds,
+std::string adapt_report_text(const AdaptRun& r, const PhaseTimes& times, double total_seconds,
                               const std::string& input, const std::string& output) {
   std::string s = r.before.text("input  " + input) + r.after.text("output " + output);
   char buf[256];
   std::snprintf(buf, sizeof buf, "  operations   %ld splits, %ld collapses, %ld swaps, %ld moves in %d passes%s\n",
-                r.engine.split.applied(), r.engine.collapse.applied(), r.engine.swap.applied(),
-                r.engine.smooth.applied(), r.engine.passes, r.engine.converged ? "" : " (not settled)");
+                r.split, r.collapse, r.swap, r.smooth, r.passes, r.converged ? "" : " (not settled)");
   s += buf;
   s += "  time        ";
   for (const auto& p : times.phases()) {

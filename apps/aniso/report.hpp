@@ -9,8 +9,27 @@
 namespace aniso::cli {
 
 nlohmann::json summary_json(const MeshSummary& s);
-nlohmann::json adapt_report_json(const AdaptMeshResult& r, const PhaseTimes& times, double total_seconds);
-std::string adapt_report_text(const AdaptMeshResult& r, const PhaseTimes& times, double total_seconds,
+
+/// What an adaptation run reports, whichever engine ran (planar or volume).
+struct AdaptRun {
+  const MeshSummary& before;
+  const MeshSummary& after;
+  long split, collapse, swap, smooth;
+  int passes;
+  bool converged;
+  const std::string& unmet;
+};
+
+/// The report of an AdaptMeshResult or an AdaptVolumeResult.
+template <class Result>
+AdaptRun adapt_run(const Result& r) {
+  const auto& e = r.engine;
+  return {r.before, r.after, e.split.applied(), e.collapse.applied(), e.swap.applied(), e.smooth.applied(),
+          e.passes, e.converged, r.unmet};
+}
+
+nlohmann::json adapt_report_json(const AdaptRun& r, const PhaseTimes& times, double total_seconds);
+std::string adapt_report_text(const AdaptRun& r, const PhaseTimes& times, double total_seconds,
                               const std::string& input, const std::string& output);
 
 /// `dir/name.mesh` → `dir/name.o.mesh` (MMG's default output name).
