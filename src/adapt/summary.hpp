@@ -35,48 +35,65 @@ inline int length_bin(double l) {
 }
 }  // namespace detail
 
+/// Accumulates a MeshSummary element by element and edge by edge (for every engine's summarize()).
+class SummaryBuilder {
+ public:
+  SummaryBuilder(Index vertices, Index elements) {
+    s_.vertices = vertices;
+    s_.elements = elements;
+    s_.length_min = 1e300;
+    s_.quality_min = 1e300;
+  }
+  void add_quality(double q) {
+    s_.quality_min = std::min(s_.quality_min, q);
+    s_.quality_max = std::max(s_.quality_max, q);
+    qsum_ += q;
+    if (q <= 0) ++s_.inverted;
+    ++s_.quality_hist[std::clamp(static_cast<int>(q * 10), 0, 9)];
+  }
+  void add_length(double l) {
+    ++s_.edges;
+    lsum_ += l;
+    s_.length_min = std::min(s_.length_min, l);
+    s_.length_max = std::max(s_.length_max, l);
+    ++s_.length_hist[detail::length_bin(l)];
+    if (l >= 0.7071067811865476 && l <= 1.4142135623730951) ++band_;
+  }
+  MeshSummary finish() const {
+    MeshSummary s = s_;
+    if (s.edges) {
+      s.length_mean = lsum_ / s.edges;
+      s.in_band = static_cast<double>(band_) / s.edges;
+    } else {
+      s.length_min = 0;
+    }
+    if (s.elements) s.quality_mean = qsum_ / s.elements;
+    else s.quality_min = 0;
+    return s;
+  }
+
+ private:
+  MeshSummary s_;
+  double lsum_ = 0, qsum_ = 0;
+  long band_ = 0;
+};
+
 /// Summary of a planar mesh under a 2D length model (anything with point/length/quality).
 template <class Model>
 MeshSummary summarize(const TriMesh& m, const Model& model) {
-  MeshSummary s;
-  s.vertices = m.n_vertices();
-  s.elements = m.n_triangles();
-  s.length_min = 1e300;
-  s.quality_min = 1e300;
-  double lsum = 0, qsum = 0;
-  long band = 0;
+  SummaryBuilder b(m.n_vertices(), m.n_triangles());
   auto pt = [&](Index v) { return model.point(v, m.point(v)); };
   for (Index t = 0; t < m.triangle_capacity(); ++t) {
     if (!m.alive_triangle(t)) continue;
     const Index* v = &m.tv[3 * t];
-    const auto p0 = pt(v[0]), p1 = pt(v[1]), p2 = pt(v[2]);
-    const double q = model.quality(p0, p1, p2);
-    s.quality_min = std::min(s.quality_min, q);
-    s.quality_max = std::max(s.quality_max, q);
-    qsum += q;
-    if (q <= 0) ++s.inverted;
-    ++s.quality_hist[std::clamp(static_cast<int>(q * 10), 0, 9)];
+    b.add_quality(model.quality(pt(v[0]), pt(v[1]), pt(v[2])));
     for (int i = 0; i < 3; ++i) {
       const Index slot = 3 * t + i;
-      if (m.tn[slot] != kNone && m.tn[slot] < slot) continue;
-      const double l = model.length(pt(v[(i + 1) % 3]), pt(v[(i + 2) % 3]));
-      ++s.edges;
-      lsum += l;
-      s.length_min = std::min(s.length_min, l);
-      s.length_max = std::max(s.length_max, l);
-      ++s.length_hist[detail::length_bin(l)];
-      if (l >= 0.7071067811865476 && l <= 1.4142135623730951) ++band;
+      if (m.tn[slot] != kNone && m.tn[slot] < slot) continue;  // each edge once
+      b.add_length(model.length(pt(v[(i + 1) % 3]), pt(v[(i + 2) % 3])));
     }
   }
-  if (s.edges) {
-    s.length_mean = lsum / s.edges;
-    s.in_band = static_cast<double>(band) / s.edges;
-  } else {
-    s.length_min = 0;
-  }
-  if (s.elements) s.quality_mean = qsum / s.elements;
-  else s.quality_min = 0;
-  return s;
+  return b.finish();
 }
 
 }  // namespace aniso
