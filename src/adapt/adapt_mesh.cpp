@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "adapt/adapt_input.hpp"
 #include "core/error.hpp"
 #include "mesh/check.hpp"
 #include "mesh/edges.hpp"
@@ -32,54 +33,14 @@ void store_vertex_metrics(MetricModel2& model, const TriMesh& tm, const std::vec
                                 bg ? bg->vertex_hint(v) : kNone});
 }
 
-void check_planar(const Mesh& mesh, const std::string& what) {
-  if (mesh.dim != 2 || mesh.n_triangles() == 0)
-    throw InputError(what, 0, "not a planar triangle mesh (dimension 2 with triangles)");
-  MeshCheckOptions o;
-  o.require_boundary_facets = false;  // missing boundary edges are added with ref 0
-  o.allow_unused_vertices = true;     // isolated vertices are dropped
-  const MeshCheck c = check_mesh(mesh, o);
-  if (!c.ok()) throw InputError(what, 0, c.problems.front());
-}
-
-std::string unmet_targets(const AdaptMeshResult& r) {
-  if (!r.engine.converged)
-    return "the operators did not settle within " + std::to_string(r.engine.passes) + " passes";
-  if (r.after.in_band < 0.95) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "only %.1f%% of the edges have a metric length in [0.71, 1.41]",
-                  100.0 * r.after.in_band);
-    return buf;
-  }
-  return "";
-}
-
 }  // namespace
 
 AdaptMeshResult adapt_planar(const Mesh& mesh, std::vector<double> metric, const std::string& metric_source,
                              const AdaptMeshOptions& opt) {
   AdaptMeshResult res;
   Stopwatch sw;
-  check_planar(mesh, opt.mesh_source);
-  if (metric.size() != 3 * static_cast<size_t>(mesh.n_vertices()))
-    throw InputError(metric_source, 0,
-                     "has " + std::to_string(metric.size() / 3) + " metrics for " +
-                         std::to_string(mesh.n_vertices()) + " vertices");
-  validate_metric_field(2, metric, metric_source);
-  ClipOptions clip;
-  clip.hmin = opt.hmin;
-  clip.hmax = opt.hmax;
-  clip.max_aspect = opt.max_aspect;
-  check_clip_options(clip);
-  if (!(opt.hausd > 0)) throw InputError("--hausd", 0, "must be positive");
-  clip_metric_field(2, metric, clip);
-  if (opt.hgrad > 0) {
-    if (opt.hgrad < 1) throw InputError("--hgrad", 0, "must be at least 1 (or -1 to turn gradation off)");
-    GradationOptions g;
-    g.beta = opt.hgrad;
-    g.space = opt.hgrad_space;
-    gradate_metric_field(2, mesh.xyz, unique_edges(mesh), metric, g);
-  }
+  check_input_mesh(mesh, 2, opt.mesh_source);
+  prepare_metric_field(mesh, 2, metric, metric_source, opt);
   res.times.add("prepare", sw.seconds());
 
   sw.restart();
@@ -106,12 +67,12 @@ AdaptMeshResult adapt_planar(const Mesh& mesh, std::vector<double> metric, const
   for (Index v = 0; v < tm.vertex_capacity(); ++v)
     if (old_to_new[v] != kNone) model.point(v, tm.point(v)).m.store(&res.metric[3 * static_cast<size_t>(old_to_new[v])]);
   res.times.add("finish", sw.seconds());
-  res.unmet = unmet_targets(res);
+  res.unmet = unmet_targets(res.engine.converged, res.engine.passes, res.after.in_band);
   return res;
 }
 
 MeshSummary summarize_planar(const Mesh& mesh, const std::vector<double>& metric) {
-  check_planar(mesh, "mesh");
+  check_input_mesh(mesh, 2, "mesh");
   const NoField none;
   MetricModel2 model(none);
   const TriMesh tm = TriMesh::from_mesh(mesh);

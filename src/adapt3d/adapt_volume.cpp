@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <utility>
 
+#include "adapt/adapt_input.hpp"
 #include "adapt3d/tet_summary.hpp"
 #include "core/error.hpp"
 #include "mesh/adjacency_3d.hpp"
@@ -37,60 +38,14 @@ void store_vertex_metrics(MetricModel3& model, const TetMesh& tm, const std::vec
                                              bg ? bg->vertex_hint(v) : kNone));
 }
 
-void check_volume(const Mesh& mesh, const std::string& what) {
-  if (mesh.dim != 3 || mesh.n_tetrahedra() == 0)
-    throw InputError(what, 0, "not a tetrahedral mesh (dimension 3 with tetrahedra)");
-  MeshCheckOptions o;
-  o.require_boundary_facets = false;  // missing boundary triangles are added with ref 0
-  o.allow_unused_vertices = true;     // isolated vertices are dropped
-  const MeshCheck c = check_mesh(mesh, o);
-  if (!c.ok()) throw InputError(what, 0, c.problems.front());
-}
-
-std::string unmet_targets(const AdaptVolumeResult& r) {
-  if (!r.engine.converged)
-    return "the operators did not settle within " + std::to_string(r.engine.passes) + " passes";
-  if (r.after.in_band < 0.95) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "only %.1f%% of the edges have a metric length in [0.71, 1.41]",
-                  100.0 * r.after.in_band);
-    return buf;
-  }
-  return "";
-}
-
-/// Clips and grades the metric as the options say (in place); throws on bad options.
-void prepare_metric(const Mesh& mesh, std::vector<double>& metric, const std::string& metric_source,
-                    const AdaptMeshOptions& opt) {
-  if (metric.size() != 6 * static_cast<size_t>(mesh.n_vertices()))
-    throw InputError(metric_source, 0,
-                     "has " + std::to_string(metric.size() / 6) + " metrics for " +
-                         std::to_string(mesh.n_vertices()) + " vertices");
-  validate_metric_field(3, metric, metric_source);
-  ClipOptions clip;
-  clip.hmin = opt.hmin;
-  clip.hmax = opt.hmax;
-  clip.max_aspect = opt.max_aspect;
-  check_clip_options(clip);
-  if (!(opt.hausd > 0)) throw InputError("--hausd", 0, "must be positive");
-  if (!(opt.angle_deg >= 0 && opt.angle_deg <= 180)) throw InputError("--angle", 0, "must be in [0, 180] degrees");
-  clip_metric_field(3, metric, clip);
-  if (opt.hgrad > 0) {
-    if (opt.hgrad < 1) throw InputError("--hgrad", 0, "must be at least 1 (or -1 to turn gradation off)");
-    GradationOptions g;
-    g.beta = opt.hgrad;
-    gradate_metric_field(3, mesh.xyz, unique_edges(mesh), metric, g);
-  }
-}
-
 }  // namespace
 
 AdaptVolumeResult adapt_volume(const Mesh& mesh, std::vector<double> metric, const std::string& metric_source,
                                const AdaptMeshOptions& opt) {
   AdaptVolumeResult res;
   Stopwatch sw;
-  check_volume(mesh, opt.mesh_source);
-  prepare_metric(mesh, metric, metric_source, opt);
+  check_input_mesh(mesh, 3, opt.mesh_source);
+  prepare_metric_field(mesh, 3, metric, metric_source, opt);
   res.times.add("prepare", sw.seconds());
 
   sw.restart();
@@ -129,12 +84,12 @@ AdaptVolumeResult adapt_volume(const Mesh& mesh, std::vector<double> metric, con
     if (old_to_new[v] != kNone)
       model.point(v, tm.point(v)).m.store(&res.metric[6 * static_cast<size_t>(old_to_new[v])]);
   res.times.add("finish", sw.seconds());
-  res.unmet = unmet_targets(res);
+  res.unmet = unmet_targets(res.engine.converged, res.engine.passes, res.after.in_band);
   return res;
 }
 
 MeshSummary summarize_volume(const Mesh& mesh, const std::vector<double>& metric) {
-  check_volume(mesh, "mesh");
+  check_input_mesh(mesh, 3, "mesh");
   if (metric.size() != 6 * static_cast<size_t>(mesh.n_vertices()))
     throw InputError("metric", 0, "does not have one 3D metric per vertex");
   const NoField3 none;
