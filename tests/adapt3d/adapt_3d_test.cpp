@@ -214,5 +214,27 @@ TEST(Adapt3D, RefusesBadInput) {
   EXPECT_THROW(adapt_volume(planar, {}, "x", checked()), InputError);
 }
 
+TEST(Adapt3D, TheGradationSpaceOptionReachesTheVolumeEngine) {
+  // a thin layer (sizes 0.5, 0.5, 0.02) in a coarse field (sizes 2), graded at 1.3. Carried one
+  // grid edge (0.25) away, metric-space gradation scales every size alike (x 4.3: 2.1, 2.1,
+  // 0.09), which leaves the neighbours' x and y sizes alone; mixed-space grows each size by
+  // 0.25 ln 1.3 (0.57, 0.57, 0.09) and refines them in x and y too: more tetrahedra. (Before
+  // the shared metric preparation, --hgrad-space was silently ignored in 3D.)
+  const Mesh start = cube_grid(4, 4, 4);
+  const MetricFn f = [](const Vec3& p) {
+    return std::fabs(p[2] - 0.5) < 0.1 ? diag(0.5, 0.5, 0.02) : diag(2, 2, 2);
+  };
+  AdaptMeshOptions o = checked();
+  o.check_each_phase = false;
+  o.hgrad = 1.3;
+  o.hgrad_space = GradationSpace::kMetric;
+  const AdaptVolumeResult metric_space = adapt_volume(start, sample(start, f), "analytic", o);
+  o.hgrad_space = GradationSpace::kMixed;
+  const AdaptVolumeResult mixed_space = adapt_volume(start, sample(start, f), "analytic", o);
+  EXPECT_TRUE(check_mesh(metric_space.mesh).ok());
+  EXPECT_TRUE(check_mesh(mixed_space.mesh).ok());
+  EXPECT_GT(mixed_space.mesh.n_tetrahedra(), metric_space.mesh.n_tetrahedra());
+}
+
 }  // namespace
 }  // namespace aniso

@@ -60,5 +60,7 @@ expect_rc 2 "unknown option" "$ANISO" adapt "$W/in.mesh" --no-such-option
 expect_rc 2 "no command" "$ANISO"
 expect_rc 0 "--help" "$ANISO" adapt --help
 expect_rc 2 "output over the input is refused" "$ANISO" adapt "$W/in.mesh" -o "$W/in.mesh"
+expect_rc 2 "--angle outside [0, 180] is refused" "$ANISO" adapt "$W/in.mesh" --metric "$W/in.sol" -o "$W/angle.mesh" --angle 200
+grep -q -- "--angle" "$W/err" && [ ! -e "$W/angle.mesh" ] && pass "the message names --angle, no output" || fail "--angle: $(cat "$W/err")"
 cmp -s "$W/in.mesh" "$W/in.mesh.orig" && pass "input still unchanged" || fail "input modified"
 finish
