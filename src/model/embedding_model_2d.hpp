@@ -38,7 +38,7 @@ struct EmbeddingScales {
   double s_f = 1.0;       ///< weight of f in the lift
   double s_g = 1.0;       ///< weight of ∇f in the lift
   double length = 1.0;    ///< L: the target edge length in R⁵
-  double min_size = 0.0;  ///< planar edges shorter than this never count as long (0: no floor)
+  double min_size = 0.0;  ///< size floor: edges count at most l / min_size, G clipped to 1 / min_size² (0: none)
 };
 
 class EmbeddingModel2 {
