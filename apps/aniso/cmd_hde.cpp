@@ -104,7 +104,7 @@ Command add_hde(CLI::App& root) {
   app->add_option("--cycles", args->opt.cycles, "adaptations, the area measured again each time (default 4)");
   app->add_option("-o,--output", args->output, "output mesh (default IN.o.mesh)");
   app->add_option("--svg", args->svg, "also write a picture");
-  app->add_option("--hmin", args->opt.hmin, "planar size floor (edges shorter never count as long)");
+  app->add_option("--hmin", args->opt.hmin, "planar size floor: no element is asked to be thinner");
   app->add_option("--hausd", args->opt.hausd, "max distance a curved boundary may move");
   app->add_option("--angle", args->opt.angle_deg, "ridge angle in degrees");
   app->add_flag("--no-angle", args->no_angle, "no angle detection");
