@@ -3,16 +3,7 @@
 # (mmg3d_O3 in.mesh -sol in.sol -out out.mesh -hgrad -1), --json, the .sol written beside the
 # mesh with the 3D tensor order, .vtu, exit codes (2 for bad input, nothing written), and
 # `aniso stats` on the result agreeing with the adapt summary.
-set -u
-ANISO=$1
-SRC=$2
-TOOLS=$(cd "$SRC/../shared/tools" && pwd)
-PY=/usr/bin/python3
-W=$(mktemp -d)
-trap 'rm -rf "$W"' EXIT
-fails=0
-ok() { echo "ok: $1"; }
-fail() { echo "FAIL: $1"; fails=$((fails + 1)); }
+source "$(dirname "$0")/lib/common.sh"
 
 $PY "$TOOLS/gen.py" linear-3d 5 "$W/in" || exit 1
 
@@ -83,4 +74,4 @@ rc=$?
 [ $rc -eq 2 ] && ok "--svg refused for 3D: rc 2" || fail "--svg: rc $rc"
 [ ! -e "$W/p.mesh" ] && ok "nothing written with --svg" || fail "p.mesh written"
 
-[ $fails -eq 0 ] && echo "all passed" || { echo "$fails failure(s)"; exit 1; }
+finish

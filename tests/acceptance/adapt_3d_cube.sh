@@ -10,25 +10,7 @@
 # the issue's, with gradation off as in its reference figures; with the default gradation the
 # validity and boundary checks alone (the conformity then measures a different field).
 # Times are printed, never asserted (bench/adapt_3d.sh measures them).
-set -u
-ANISO=$1
-SRC=$2
-TOOLS=$(cd "$SRC/../shared/tools" && pwd)
-PY=/usr/bin/python3
-W=$(mktemp -d)
-trap 'rm -rf "$W"' EXIT
-fails=0
-
-check() {  # check NAME JSON PYTHON-CONDITION...
-  local name=$1 json=$2; shift 2
-  for cond in "$@"; do
-    if $PY -c "import json,sys; r=json.loads(sys.argv[1]); sys.exit(0 if ($cond) else 1)" "$json"; then
-      echo "ok: $name: $cond"
-    else
-      echo "FAIL: $name: $cond"; fails=$((fails + 1))
-    fi
-  done
-}
+source "$(dirname "$0")/lib/common.sh"
 
 # Boundary triangles of MESH: on their cube face, listed exactly once, nothing unlisted.
 boundary_report() {
@@ -77,21 +59,21 @@ for case_ in linear-3d-ugawg polar1-3d; do
   for grad in off default; do
     tag="$case_-$grad"
     extra=(); [ $grad = off ] && extra=(--hgrad -1)
-    run_protocol "$case_" "$tag" "${extra[@]}" || { echo "FAIL: $tag"; fails=$((fails + 1)); continue; }
+    run_protocol "$case_" "$tag" "${extra[@]}" || { fail "$tag"; continue; }
     json=$($PY "$TOOLS/meshcheck.py" "$case_" "$W/$tag.mesh" --json)
     echo "$tag: $json"
-    check "$tag" "$json" "r['inverted'] == 0" "r['degenerate'] == 0" "r['nonmanifold_facets'] == 0" \
+    check_json "$tag" "$json" "r['inverted'] == 0" "r['degenerate'] == 0" "r['nonmanifold_facets'] == 0" \
       "abs(r['measure'] - 1.0) < 1e-12"
     bjson=$(boundary_report "$W/$tag.mesh")
     echo "$tag boundary: $bjson"
-    check "$tag" "$bjson" "r['off_face'] == 0" "r['listed_twice'] == 0" "r['unlisted'] == 0" \
+    check_json "$tag" "$bjson" "r['off_face'] == 0" "r['listed_twice'] == 0" "r['unlisted'] == 0" \
       "r['listed_not_boundary'] == 0" "r['triangles'] > 0"
     [ $grad = off ] || continue
     if [ "$case_" = linear-3d-ugawg ]; then
-      check "$tag" "$json" "r['len_in_range'] >= 0.97" "r['q_min'] >= 0.35" "0.9 <= r['elements_over_target'] <= 1.5"
+      check_json "$tag" "$json" "r['len_in_range'] >= 0.97" "r['q_min'] >= 0.35" "0.9 <= r['elements_over_target'] <= 1.5"
     else
-      check "$tag" "$json" "r['len_in_range'] >= 0.90" "r['q_min'] >= 0.2" "0.9 <= r['elements_over_target'] <= 2.0"
+      check_json "$tag" "$json" "r['len_in_range'] >= 0.90" "r['q_min'] >= 0.2" "0.9 <= r['elements_over_target'] <= 2.0"
     fi
   done
 done
-[ $fails -eq 0 ] && echo "all passed" || { echo "$fails failure(s)"; exit 1; }
+finish

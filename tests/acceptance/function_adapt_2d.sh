@@ -13,16 +13,7 @@
 #   - from the 20x20 start (which hides the layer at x = 0 between its first two grid lines) the
 #     loop reaches the accuracy of its own 100x100 start, and at least MMG's with the exact
 #     metric from 100x100 (9.5k triangles: L2 5.0e-4, max 2.3e-2; errors scaled as N⁻¹).
-set -u
-ANISO=$1
-SRC=$2
-TOOLS=$(cd "$SRC/../shared/tools" && pwd)
-PY=/usr/bin/python3
-W=$(mktemp -d)
-trap 'rm -rf "$W"' EXIT
-fails=0
-ok() { echo "ok: $*"; }
-bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
+source "$(dirname "$0")/lib/common.sh"
 F2='tanh(60*x)-tanh(60*(x-y)-30)'
 CIRCLE='tanh(50*(sqrt((x-0.5)^2+(y-0.5)^2)-0.25))'
 
@@ -36,16 +27,16 @@ run() {
   if [ $rc -ne 0 ]; then
     # exit 1: outputs written, a target not met; the counts and errors are still checked below
     echo "note: $name: exit $rc: $(cat "$W/$name.err")"
-    [ $rc -eq 1 ] || { bad "$name: exit $rc"; return; }
+    [ $rc -eq 1 ] || { fail "$name: exit $rc"; return; }
   fi
-  "$ANISO" error "$W/$name.mesh" --function "$fn" --json -v -1 >"$W/$name.ours.json" || { bad "$name: aniso error"; return; }
-  $PY "$TOOLS/meshcheck.py" "$case_" "$W/$name.mesh" --json >"$W/$name.ref.json" || { bad "$name: meshcheck"; return; }
+  "$ANISO" error "$W/$name.mesh" --function "$fn" --json -v -1 >"$W/$name.ours.json" || { fail "$name: aniso error"; return; }
+  $PY "$TOOLS/meshcheck.py" "$case_" "$W/$name.mesh" --json >"$W/$name.ref.json" || { fail "$name: meshcheck"; return; }
 }
 
 # check NAME PYTHON-CONDITION MESSAGE (o = aniso error JSON, r = meshcheck JSON, n = the target)
 check() {
   local name=$1 cond=$2 n=$3
-  if $PY - "$W/$name.ours.json" "$W/$name.ref.json" "$n" "$cond" <<'PYEOF'; then ok "$name: $cond"; else bad "$name: $cond"; fi
+  if $PY - "$W/$name.ours.json" "$W/$name.ref.json" "$n" "$cond" <<'PYEOF'; then ok "$name: $cond"; else fail "$name: $cond"; fi
 import json, sys
 o, r, n = json.load(open(sys.argv[1])), json.load(open(sys.argv[2])), float(sys.argv[3])
 print("  %s: %d triangles, L2 %.3g (meshcheck %.3g), max %.3g (meshcheck %.3g), sigma_max %.3g, q_min %.2f"
@@ -63,7 +54,7 @@ for fn_case in "f2|$F2|tanh-2d" "circle|$CIRCLE|circle-2d"; do
     check "${tag}_$n" "0.85 <= r['elements'] / n <= 1.15" $n
   done
   # slopes of log(error) against log(elements), from both measures
-  $PY - "$W" "$tag" <<'PYEOF' >"$W/$tag.slopes" || bad "$tag: slope computation"
+  $PY - "$W" "$tag" <<'PYEOF' >"$W/$tag.slopes" || fail "$tag: slope computation"
 import json, math, sys
 w, tag = sys.argv[1], sys.argv[2]
 ns = [1000, 4000, 16000, 64000]
@@ -85,11 +76,11 @@ PYEOF
   echo "$tag slopes (fit over N = 1000..64000, and 16000 -> 64000): $(cat "$W/$tag.slopes")"
   if $PY -c "import json,sys; s=json.load(open('$W/$tag.slopes')); sys.exit(0 if all(s[k] <= -0.85 for k in ('l2','max','mc_l2','mc_max')) else 1)"; then
     ok "$tag: L2 and max errors fall at least like N^-1"
-  else bad "$tag: errors fall slower than N^-1: $(cat "$W/$tag.slopes")"; fi
+  else fail "$tag: errors fall slower than N^-1: $(cat "$W/$tag.slopes")"; fi
   if [ "$tag" = circle ]; then
     if $PY -c "import json,sys; s=json.load(open('$W/$tag.slopes')); sys.exit(0 if all(-1.2 <= s[k + '_asym'] <= -0.85 for k in ('l2','max','mc_l2','mc_max')) else 1)"; then
       ok "circle: asymptotic slopes in [-1.2, -0.85]"
-    else bad "circle: asymptotic slopes outside [-1.2, -0.85]: $(cat "$W/$tag.slopes")"; fi
+    else fail "circle: asymptotic slopes outside [-1.2, -0.85]: $(cat "$W/$tag.slopes")"; fi
   fi
   # at N = 16000: ≥ 10x below the uniform grid of the same count (k x k squares, 2k² triangles)
   k=$($PY -c "import json; print(round((json.load(open('$W/${tag}_16000.ref.json'))['elements'] / 2) ** 0.5))")
@@ -112,4 +103,4 @@ echo "  from 100x100: L2 $l2_100, max $max_100"
 check f2_from20 "o['l2'] <= 2 * $l2_100" 9500
 check f2_from20 "o['l2'] <= 5.0e-4 * 9500 / r['elements'] and o['max'] <= 2.3e-2 * 9500 / r['elements']" 9500
 check f2_from20 "r['interp_err_l2'] <= 5.0e-4 * 9500 / r['elements'] and r['interp_err_max'] <= 2.3e-2 * 9500 / r['elements']" 9500
-[ $fails -eq 0 ] && echo "all passed" || { echo "$fails failure(s)"; exit 1; }
+finish

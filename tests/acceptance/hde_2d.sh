@@ -4,24 +4,21 @@
 # below a uniform grid of the same count. Also prints the Hessian-metric mesh's error at the
 # same N (aniso adapt --function) for the comparison the issue asks for (HDE within 1.5x of
 # it), which is measured, not asserted: see docs/hde.md for the figures.
-set -u
-ANISO=$1
-W=$(mktemp -d); trap 'rm -rf "$W"' EXIT
-fails=0
+source "$(dirname "$0")/lib/common.sh"
 l2() { "$ANISO" error "$1" --function "$2" | awk '/L2/ {print $2}'; }
-count() { "$ANISO" stats "$1" --hmax 1 --json | /usr/bin/python3 -c "import json,sys; print(json.load(sys.stdin)['elements'])"; }
+count() { "$ANISO" stats "$1" --hmax 1 --json | $PY -c "import json,sys; print(json.load(sys.stdin)['elements'])"; }
 "$ANISO" generate square 20 -o "$W/g20.mesh"
 for spec in "f2|tanh(60*x)-tanh(60*(x-y)-30)" "circle|tanh(50*(sqrt((x-0.5)^2+(y-0.5)^2)-0.25))"; do
   name=${spec%%|*}; fn=${spec#*|}
   for N in 4000 16000; do
-    "$ANISO" hde "$W/g20.mesh" --function "$fn" --target $N -o "$W/h.mesh" -v -1 || { echo "FAIL: $name N=$N: hde exit $?"; fails=$((fails+1)); continue; }
+    "$ANISO" hde "$W/g20.mesh" --function "$fn" --target $N -o "$W/h.mesh" -v -1 || { fail "$name N=$N: hde exit $?"; continue; }
     n=$(count "$W/h.mesh"); e_hde=$(l2 "$W/h.mesh" "$fn")
-    k=$(/usr/bin/python3 -c "print(round(($n / 2) ** 0.5))")
+    k=$($PY -c "print(round(($n / 2) ** 0.5))")
     "$ANISO" generate square "$k" -o "$W/u.mesh"; e_uni=$(l2 "$W/u.mesh" "$fn")
     "$ANISO" adapt "$W/g20.mesh" --function "$fn" --target $N -o "$W/m.mesh" -v -1 >/dev/null 2>&1
     e_met=$(l2 "$W/m.mesh" "$fn"); n_met=$(count "$W/m.mesh")
     echo "$name N=$N: HDE $n triangles L2 $e_hde; uniform ${k}x$k L2 $e_uni; Hessian metric $n_met triangles L2 $e_met"
-    /usr/bin/python3 - "$n" "$N" "$e_hde" "$e_uni" "$e_met" "$name" <<'PY' || fails=$((fails+1))
+    $PY - "$n" "$N" "$e_hde" "$e_uni" "$e_met" "$name" <<'PY' || fails=$((fails+1))
 import sys
 n, N, hde, uni, met, name = int(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4]), float(sys.argv[5]), sys.argv[6]
 ok = True
@@ -32,4 +29,4 @@ sys.exit(0 if ok else 1)
 PY
   done
 done
-[ $fails -eq 0 ] && echo "all passed" || { echo "$fails failure(s)"; exit 1; }
+finish

@@ -6,13 +6,7 @@
 #     adaptmesh loop in the issue (4363 elements; bench/solve_2d.sh measures BAMG in the same run);
 #  2. smoke: examples/convection_diffusion.json with --cycles 2 --target 1000 exits 0 and every
 #     adapted count is within 15% of 1000.
-set -u
-ANISO=$1
-SRC=$2
-PY=/usr/bin/python3
-W=$(mktemp -d); trap 'rm -rf "$W"' EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+source "$(dirname "$0")/lib/common.sh"
 
 BL=$SRC/examples/boundary_layers.json
 if "$ANISO" solve "$BL" --method metric --target 4400 --cycles 8 -o "$W/bl" --json -v -1 >"$W/bl.json" 2>"$W/bl.err"; then
@@ -53,4 +47,4 @@ PYEOF
 else
   fail "aniso solve convection-diffusion --cycles 2 --target 1000: exit $?: $(head -c 300 "$W/cd.err")"
 fi
-[ $fails -eq 0 ] && echo "all passed" || { echo "$fails failure(s)"; exit 1; }
+finish
