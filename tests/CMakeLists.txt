@@ -33,6 +33,7 @@ aniso_test_layer(pipeline DEPS aniso_pipeline)
 
 # Command-line and acceptance tests are shell scripts run against the built binary.
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+list(FILTER cli_tests EXCLUDE REGEX "/lib\\.sh$")  # the helpers the scripts source, not a test
 foreach(t ${cli_tests})
   get_filename_component(tname ${t} NAME_WE)
   add_test(NAME cli.${tname} COMMAND bash ${t} $<TARGET_FILE:aniso> ${PROJECT_SOURCE_DIR})
