@@ -167,7 +167,10 @@ class EmbeddingModel2 {
     // this metric, so a sliver whose height is below the floor looks like one, however good its
     // lifted shape (a lift from recovered derivatives near a singularity makes such slivers look
     // fine in R⁵, and the solver then meets a numerically singular system).
-    if (inv_min_size_ > 0) g = clip_sizes(g, 1.0 / inv_min_size_, std::numeric_limits<double>::infinity());
+    // (the trace bounds the largest eigenvalue: no eigen-decomposition when it is under the cap)
+    const double cap = inv_min_size_ * inv_min_size_;
+    if (inv_min_size_ > 0 && g.m[0] + g.m[2] > cap)
+      g = clip_sizes(g, 1.0 / inv_min_size_, std::numeric_limits<double>::infinity());
     return g;
   }
 

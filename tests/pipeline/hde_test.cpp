@@ -168,7 +168,7 @@ Mesh scaled(Mesh m, double k) {
 TEST(HdeScales, TheAreaRatioStrengthGivesTheAskedLiftedArea) {
   const ExpressionLift lift(Expression::parse("tanh(60*x)-tanh(60*(x-y)-30)"));
   const Mesh m = square_grid(20, 20);
-  const double R = 2 * std::tanh(30.0) + 0.0;  // the range of f over the vertices, within 1e-20
+  const double R = 2.0;  // f's range; any value does: the rule is checked at the scales it returns
   for (double kappa : {2.0, 4.0, 10.0}) {
     const double s0 = strength_for_area_ratio(m, lift, 1.0, R, kappa);
     ASSERT_GT(s0, 0);
