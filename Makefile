@@ -29,7 +29,7 @@ demo: deps build
 	$(BUILD)/bin/aniso demo -o demo-out
 
 bench: deps build
-	./bench/run.sh
+	BUILD=$(abspath $(BUILD)) ./bench/run.sh
 
 clean:
 	rm -rf $(BUILD)

@@ -41,7 +41,7 @@ TEST(Corners, AngleDetectionKeepsTheSquaresCorners) {
   EXPECT_LT(r.mesh.n_triangles(), start.n_triangles());
   for (double x : {0.0, 1.0})
     for (double y : {0.0, 1.0}) EXPECT_TRUE(has_point(r.mesh, x, y)) << x << "," << y;
-  EXPECT_NEAR(testing::planar_area(r.mesh), 1.0, 1e-12);
+  EXPECT_NEAR(aniso::planar_area(r.mesh), 1.0, 1e-12);
 }
 
 TEST(Corners, WithoutAngleDetectionAnUntaggedCornerCanGo) {
@@ -54,7 +54,7 @@ TEST(Corners, WithoutAngleDetectionAnUntaggedCornerCanGo) {
   for (double x : {0.0, 1.0})
     for (double y : {0.0, 1.0}) corners += has_point(r.mesh, x, y) ? 1 : 0;
   EXPECT_LT(corners, 4);           // at least one corner was cut...
-  EXPECT_LT(testing::planar_area(r.mesh), 1.0);    // ...and the area with it
+  EXPECT_LT(aniso::planar_area(r.mesh), 1.0);    // ...and the area with it
 }
 
 TEST(Corners, ARefChangeIsACornerEvenWithoutAngleDetection) {
@@ -66,7 +66,7 @@ TEST(Corners, ARefChangeIsACornerEvenWithoutAngleDetection) {
   const AdaptMeshResult r = adapt_planar(start, testing::isotropic_metric(start, 0.45), "iso", opt);
   for (double x : {0.0, 1.0})
     for (double y : {0.0, 1.0}) EXPECT_TRUE(has_point(r.mesh, x, y)) << x << "," << y;
-  EXPECT_NEAR(testing::planar_area(r.mesh), 1.0, 1e-12);
+  EXPECT_NEAR(aniso::planar_area(r.mesh), 1.0, 1e-12);
 }
 
 TEST(Required, RequiredVerticesAndEdgesAreNeverTouched) {

@@ -49,7 +49,7 @@ TEST(CurvedBoundary, RefinedBoundaryPointsLieOnTheCircle) {
   const double err = max_radius_error(r.mesh);
   EXPECT_LT(err, 1e-4) << err;
   // The polygon's area approaches π from below as the chords shorten (sagitta h²/8 per edge).
-  const double a = testing::planar_area(r.mesh);
+  const double a = aniso::planar_area(r.mesh);
   EXPECT_LT(std::fabs(a - M_PI), 2e-3) << a;
   // Every boundary edge kept the curve's ref and no corner appeared on the smooth circle.
   for (int ref : r.mesh.edge_ref) EXPECT_EQ(ref, 7);

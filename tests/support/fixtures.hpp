@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "mesh/generate.hpp"
+#include "mesh/measure.hpp"  // planar_area
 #include "mesh/mesh.hpp"
 
 namespace aniso::testing {
@@ -12,13 +13,10 @@ namespace aniso::testing {
 /// edges with refs 1..4, corners tagged.
 Mesh two_triangles();
 
-/// Total signed area of a planar mesh's triangles.
-double planar_area(const Mesh& mesh);
-
 /// The isotropic metric of size h at every vertex (stride 3).
 std::vector<double> isotropic_metric(const Mesh& mesh, double h);
 
-/// A fresh temporary directory for a test; removed at exit of the test binary is not promised.
+/// A fresh temporary directory for a test, removed when the test binary exits normally.
 std::string temp_dir(const std::string& name);
 
 }  // namespace aniso::testing

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# `make bench`: every benchmark in one go, each writing its own section of bench/RESULTS.md.
+# The end-to-end scripts install freefem++ (BAMG) when it is missing. About 40 minutes here.
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/.." && pwd)
+BUILD=${BUILD:-$root/build}
+"$here/kernels.sh" "$BUILD"
+for script in adapt_2d metric_2d adapt_3d solve_2d; do
+  echo "== bench/$script.sh" >&2
+  "$here/$script.sh" "$BUILD/bin/aniso"
+done
