@@ -88,9 +88,12 @@ int run_solve(const SolveArgs& a) {
   batch.commit();
   if (a.json)
     std::printf("%s\n", report.dump().c_str());
-  else if (a.verbose >= 0)
-    std::printf("final: %d elements, e_tot %.4g, sigma_max %.4g, %.2f s; wrote %s.mesh, .sol, .vtu and %s/report.json\n",
-                r.mesh.n_triangles(), r.e_tot, r.sigma_max, r.seconds, stem.c_str(), a.outdir.c_str());
+  else if (a.verbose >= 0) {
+    char err[48] = "no exact solution";  // e_tot is NaN then; "nan" reads as a failure
+    if (std::isfinite(r.e_tot)) std::snprintf(err, sizeof err, "e_tot %.4g", r.e_tot);
+    std::printf("final: %d elements, %s, sigma_max %.4g, %.2f s; wrote %s.mesh, .sol, .vtu and %s/report.json\n",
+                r.mesh.n_triangles(), err, r.sigma_max, r.seconds, stem.c_str(), a.outdir.c_str());
+  }
   if (!r.unmet.empty()) {
     std::fprintf(stderr, "aniso: targets not fully met: %s\n", r.unmet.c_str());
     return kUnmet;

@@ -187,13 +187,23 @@ SolveLoopResult solve_adapt_loop(const ProblemFile& pf, const std::function<void
   return res;
 }
 
+namespace {
+/// "%-9.3g", or "-" for a figure that does not exist (no change at cycle 1, no e_tot without an
+/// exact solution): a user reads "nan" as a failure.
+std::string figure(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%-9.3g", v);
+  return std::isfinite(v) ? std::string(buf) : std::string("-        ");
+}
+}  // namespace
+
 std::string solve_cycle_line(const SolveCycle& c) {
   char buf[320];
   std::snprintf(buf, sizeof buf,
-                "cycle %2d: %7d elements %7d vertices  change %-9.3g e_tot %-9.3g sigma_max %-7.3g | solve %.2fs "
+                "cycle %2d: %7d elements %7d vertices  change %s e_tot %s sigma_max %-7.3g | solve %.2fs "
                 "recover %.2fs metric %.2fs adapt %.2fs transfer %.2fs",
-                c.cycle, c.elements, c.vertices, c.change, c.error, c.sigma_max, c.solve_s, c.recover_s, c.metric_s,
-                c.adapt_s, c.transfer_s);
+                c.cycle, c.elements, c.vertices, figure(c.change).c_str(), figure(c.error).c_str(), c.sigma_max,
+                c.solve_s, c.recover_s, c.metric_s, c.adapt_s, c.transfer_s);
   return buf;
 }
 
