@@ -170,8 +170,13 @@ SolveLoopResult solve_adapt_loop(const ProblemFile& pf, const std::function<void
     sw.restart();
     previous = transfer_p1(mesh, sol.u, 1, next);
     cy.transfer_s = sw.seconds();
-    // count feedback: ask for target × (asked / obtained) next time
-    const double ratio = requested / std::max<double>(1, next.n_triangles());
+    // Count feedback: ask for target × (asked / obtained) next time. HDE takes half that step
+    // (the square root): its own cycles already correct the count for each lift, and the full
+    // step corrected it twice, so counts swung from cycle to cycle (convection–diffusion at
+    // target 1500: 1.87x at the end, up to 1.87x on the way; with the half step 1.01x, 1.27x;
+    // docs/hde.md).
+    double ratio = requested / std::max<double>(1, next.n_triangles());
+    if (pf.loop.method == AdaptMethod::kHde) ratio = std::sqrt(ratio);
     requested = std::clamp(pf.loop.target * ratio, 0.6 * pf.loop.target, 1.6 * pf.loop.target);
     if (on_cycle) on_cycle(cy);
     res.cycles.push_back(cy);

@@ -15,9 +15,10 @@ expect_rc 0 "convection-diffusion, 2 cycles to 1000" "$ANISO" solve "$SRC/exampl
 # HDE in the loop. The convection-diffusion data jump at the corner (0, 1): the recovered
 # derivatives grow there with every refinement. The loop must neither crash, nor meet a singular
 # system, nor let the count run away (it made 125 000 triangles for a target of 4400 before the
-# lifted area of a P1 lift was taken from its own triangles). The HDE loop's final count scatters
-# by ±15-40% around the target from one target to the next (measured at 1000, 1500, 2500, 4400),
-# so the count is checked for runaway, not for the metric loop's 15%.
+# lifted area of a P1 lift was taken from its own triangles). The HDE loop's final count on the
+# convection-diffusion problem scatters from one target to the next: 0.78-1.34 x the target
+# (measured at 1000, 1500, 2500, 4400 with 4 and 8 cycles; boundary layers 0.99-1.03), so the
+# count is checked for runaway, not for the metric loop's 15%.
 for spec in "cd|convection_diffusion" "bl|boundary_layers"; do
   name=${spec%%|*}; file=${spec#*|}
   # exit 1 (a count outside 15%) is allowed here; a solver failure is not (the report's "unmet")
