@@ -1,4 +1,7 @@
 // aniso render: a picture of a planar mesh coloured by quality in the metric.
+#include <cmath>
+#include <vector>
+
 #include "adapt/adapt_mesh.hpp"
 #include "cli.hpp"
 #include "io/mesh_io.hpp"
@@ -9,10 +12,21 @@ namespace aniso::cli {
 namespace {
 struct RenderArgs {
   std::string input, metric, output;
+  std::vector<double> window;
+  int width = 1000;
   int verbose = 1;
 };
 
 int run_render(const RenderArgs& a) {
+  SvgOptions o;
+  if (!a.window.empty()) {
+    const auto& w = a.window;
+    if (w.size() != 4 || !std::isfinite(w[0] + w[1] + w[2] + w[3]) || !(w[2] > w[0]) || !(w[3] > w[1]))
+      throw InputError("--window", 0, "wants X0 Y0 X1 Y1 with X1 > X0 and Y1 > Y0");
+    o.window = {w[0], w[1], w[2], w[3]};
+  }
+  if (a.width < 16 || a.width > 100000) throw InputError("--width", 0, "must be between 16 and 100000 pixels");
+  o.width = a.width;
   Log log;
   log.verbosity = a.verbose;
   const Mesh mesh = load_mesh(a.input, log);
@@ -21,7 +35,6 @@ int run_render(const RenderArgs& a) {
   const bool have_metric = !a.metric.empty() || !default_metric_path(a.input).empty();
   if (have_metric) quality = triangle_qualities(mesh, load_metric(mesh, a.input, a.metric, 0, log, nullptr));
   const std::string ext = a.output.size() > 4 ? a.output.substr(a.output.size() - 4) : "";
-  SvgOptions o;
   o.title = a.input;
   if (ext == ".png")
     write_png(a.output, mesh, quality, o);
@@ -39,6 +52,9 @@ Command add_render(CLI::App& root) {
   app->add_option("input", args->input, "mesh")->required();
   app->add_option("--metric", args->metric, "metric for the colours (default: IN.solb / IN.sol if present)");
   app->add_option("-o,--output", args->output, "picture (.svg or .png)")->required();
+  app->add_option("--window", args->window, "X0 Y0 X1 Y1: draw only this rectangle of the plane (a zoom)")
+      ->expected(4);
+  app->add_option("--width", args->width, "pixels across the picture (default 1000)");
   app->add_option("-v,--verbose", args->verbose, "verbosity");
   return {app, [args] { return run_render(*args); }};
 }

@@ -84,9 +84,17 @@ class Canvas {
     img_.width = w;
     img_.height = h;
     img_.rgb.assign(static_cast<std::size_t>(w) * h * 3, 255);
+    clip(0, 0, w, h);
+  }
+  int width() const { return img_.width; }
+  int height() const { return img_.height; }
+  /// Drawing is limited to the pixels [x0, x1) × [y0, y1) (clamped to the image) until changed.
+  void clip(int x0, int y0, int x1, int y1) {
+    cx0_ = std::max(0, x0), cy0_ = std::max(0, y0);
+    cx1_ = std::min(img_.width, x1), cy1_ = std::min(img_.height, y1);
   }
   void set(int x, int y, const std::array<std::uint8_t, 3>& c) {
-    if (x < 0 || y < 0 || x >= img_.width || y >= img_.height) return;
+    if (x < cx0_ || y < cy0_ || x >= cx1_ || y >= cy1_) return;
     std::uint8_t* p = &img_.rgb[(static_cast<std::size_t>(y) * img_.width + x) * 3];
     p[0] = c[0];
     p[1] = c[1];
@@ -98,10 +106,13 @@ class Canvas {
     const double area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
     if (area == 0) return;
     const double s = area > 0 ? 1.0 : -1.0;
-    const int x0 = std::max(0, static_cast<int>(std::floor(std::min({a[0], b[0], c[0]}))));
-    const int x1 = std::min(img_.width - 1, static_cast<int>(std::ceil(std::max({a[0], b[0], c[0]}))));
-    const int y0 = std::max(0, static_cast<int>(std::floor(std::min({a[1], b[1], c[1]}))));
-    const int y1 = std::min(img_.height - 1, static_cast<int>(std::ceil(std::max({a[1], b[1], c[1]}))));
+    // the bounding box in doubles first: a zoomed triangle's corners can lie far outside int range
+    const double fx0 = std::max<double>(cx0_, std::floor(std::min({a[0], b[0], c[0]})));
+    const double fx1 = std::min<double>(cx1_ - 1, std::ceil(std::max({a[0], b[0], c[0]})));
+    const double fy0 = std::max<double>(cy0_, std::floor(std::min({a[1], b[1], c[1]})));
+    const double fy1 = std::min<double>(cy1_ - 1, std::ceil(std::max({a[1], b[1], c[1]})));
+    if (!(fx0 <= fx1 && fy0 <= fy1)) return;
+    const int x0 = static_cast<int>(fx0), x1 = static_cast<int>(fx1), y0 = static_cast<int>(fy0), y1 = static_cast<int>(fy1);
     auto edge = [](const double* p, const double* q, double x, double y) {
       return (q[0] - p[0]) * (y - p[1]) - (q[1] - p[1]) * (x - p[0]);
     };
@@ -115,6 +126,9 @@ class Canvas {
   /// A line of `thickness` 1 or 2 pixels.
   void line(const double* a, const double* b, const std::array<std::uint8_t, 3>& colour,
             int thickness) {
+    double pa[2] = {a[0], a[1]}, pb[2] = {b[0], b[1]};
+    if (!clip_segment(pa, pb)) return;
+    a = pa, b = pb;
     const double dx = b[0] - a[0], dy = b[1] - a[1];
     const int steps = std::max(1, static_cast<int>(std::ceil(std::max(std::fabs(dx), std::fabs(dy)))));
     for (int i = 0; i <= steps; ++i) {
@@ -127,7 +141,36 @@ class Canvas {
   RgbImage take() { return std::move(img_); }
 
  private:
+  /// Cuts ab to the clip rectangle, one pixel wider on each side (Liang–Barsky); false when
+  /// nothing is left. A zoom puts far endpoints at huge pixel coordinates: stepping to them
+  /// pixel by pixel would take forever.
+  bool clip_segment(double* a, double* b) const {
+    const double lo[2] = {cx0_ - 1.0, cy0_ - 1.0}, hi[2] = {cx1_ + 1.0, cy1_ + 1.0};
+    double t0 = 0, t1 = 1;
+    for (int k = 0; k < 2; ++k) {
+      const double d = b[k] - a[k];
+      for (const double bound : {lo[k], hi[k]}) {
+        const bool lower = bound == lo[k];
+        if (d == 0) {
+          if (lower ? a[k] < bound : a[k] > bound) return false;
+          continue;
+        }
+        const double t = (bound - a[k]) / d;
+        if ((d > 0) == lower) t0 = std::max(t0, t);
+        else t1 = std::min(t1, t);
+      }
+    }
+    if (t0 > t1) return false;
+    const double a0[2] = {a[0], a[1]}, d[2] = {b[0] - a[0], b[1] - a[1]};
+    for (int k = 0; k < 2; ++k) {
+      a[k] = a0[k] + t0 * d[k];
+      b[k] = a0[k] + t1 * d[k];
+    }
+    return true;
+  }
+
   RgbImage img_;
+  int cx0_ = 0, cy0_ = 0, cx1_ = 0, cy1_ = 0;
 };
 
 void draw_legend(Canvas& canvas, const PictureLayout& L) {
@@ -150,14 +193,17 @@ RgbImage render_mesh_image(const Mesh& mesh, const std::vector<double>& cell_val
                            const PictureOptions& options) {
   io_detail::check_picture_input("", mesh, cell_value, options);
   const int margin = 10;
-  const PictureLayout L = io_detail::picture_layout(mesh, options.width, margin, margin);
+  const PictureLayout L = io_detail::picture_layout(mesh, options, margin, margin);
   const int legend_w = cell_value.empty() ? 0 : 45;
   Canvas canvas(L.width + 2 * margin + legend_w, L.height + 2 * margin);
   auto pixel = [&](Index v, double* p) {
     p[0] = L.px(mesh.point(v)[0]);
     p[1] = L.py(mesh.point(v)[1]);
   };
+  // the mesh is clipped to its area (a window cuts triangles at its sides)
+  canvas.clip(margin, margin, margin + L.width, margin + L.height);
   for (Index t = 0; t < mesh.n_triangles(); ++t) {
+    if (!io_detail::triangle_in_view(mesh, t, L)) continue;
     double p[3][2];
     for (int j = 0; j < 3; ++j) pixel(mesh.triangles[3 * t + j], p[j]);
     canvas.triangle(p[0], p[1], p[2], io_detail::cell_colour(cell_value, t, options));
@@ -176,6 +222,7 @@ RgbImage render_mesh_image(const Mesh& mesh, const std::vector<double>& cell_val
     pixel(mesh.edges[2 * e + 1], b);
     canvas.line(a, b, {0, 0, 0}, 2);
   }
+  canvas.clip(0, 0, canvas.width(), canvas.height());
   if (!cell_value.empty()) draw_legend(canvas, L);
   return canvas.take();
 }

@@ -37,9 +37,11 @@ std::array<std::uint8_t, 3> colormap(double t) {
 
 namespace io_detail {
 
-PictureLayout picture_layout(const Mesh& mesh, int width, double left, double top) {
+PictureLayout picture_layout(const Mesh& mesh, const PictureOptions& options, double left, double top) {
   double lo[2] = {0, 0}, hi[2] = {1, 1};
-  if (mesh.n_vertices() > 0) {
+  if (options.has_window()) {
+    lo[0] = options.window[0], lo[1] = options.window[1], hi[0] = options.window[2], hi[1] = options.window[3];
+  } else if (mesh.n_vertices() > 0) {
     for (int k = 0; k < 2; ++k) lo[k] = hi[k] = mesh.xyz[k];
     for (Index v = 0; v < mesh.n_vertices(); ++v)
       for (int k = 0; k < 2; ++k) {
@@ -47,6 +49,7 @@ PictureLayout picture_layout(const Mesh& mesh, int width, double left, double to
         hi[k] = std::max(hi[k], mesh.point(v)[k]);
       }
   }
+  const int width = options.width;
   const double w = std::max(hi[0] - lo[0], 1e-300), h = std::max(hi[1] - lo[1], 0.0);
   PictureLayout L;
   L.xmin = lo[0];
@@ -60,6 +63,27 @@ PictureLayout picture_layout(const Mesh& mesh, int width, double left, double to
   return L;
 }
 
+namespace {
+bool box_in_view(double x0, double x1, double y0, double y1, const PictureLayout& L) {
+  return x1 >= L.left && x0 <= L.left + L.width && y1 >= L.top && y0 <= L.top + L.height;
+}
+}  // namespace
+
+bool triangle_in_view(const Mesh& mesh, Index t, const PictureLayout& L) {
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (int j = 0; j < 3; ++j) {
+    const double* p = mesh.point(mesh.triangles[3 * t + j]);
+    x0 = std::min(x0, L.px(p[0])), x1 = std::max(x1, L.px(p[0]));
+    y0 = std::min(y0, L.py(p[1])), y1 = std::max(y1, L.py(p[1]));
+  }
+  return box_in_view(x0, x1, y0, y1, L);
+}
+
+bool segment_in_view(const double* a, const double* b, const PictureLayout& L) {
+  return box_in_view(std::min(L.px(a[0]), L.px(b[0])), std::max(L.px(a[0]), L.px(b[0])),
+                     std::min(L.py(a[1]), L.py(b[1])), std::max(L.py(a[1]), L.py(b[1])), L);
+}
+
 void check_picture_input(const std::string& path, const Mesh& mesh,
                          const std::vector<double>& cell_value, const PictureOptions& options) {
   if (mesh.dim != 2 || mesh.n_tetrahedra() > 0)
@@ -67,12 +91,21 @@ void check_picture_input(const std::string& path, const Mesh& mesh,
   ANISO_CHECK(cell_value.empty() || cell_value.size() == static_cast<std::size_t>(mesh.n_triangles()),
               "picture: one value per triangle expected");
   ANISO_CHECK(options.width > 0 && options.width <= 100000, "picture: width out of range");
+  const auto& w = options.window;
+  ANISO_CHECK(!options.has_window() || (std::isfinite(w[0] + w[1] + w[2] + w[3]) && w[2] > w[0] && w[3] > w[1]),
+              "picture: empty window");
 }
 
 bool edges_visible(const Mesh& mesh, const PictureLayout& L, const PictureOptions& options) {
   if (!options.draw_edges || mesh.n_triangles() == 0) return false;
+  Index in_view = mesh.n_triangles();
+  if (options.has_window()) {
+    in_view = 0;
+    for (Index t = 0; t < mesh.n_triangles(); ++t) in_view += triangle_in_view(mesh, t, L) ? 1 : 0;
+    if (in_view == 0) return false;
+  }
   const double area_px = static_cast<double>(L.width) * L.height;
-  return area_px / mesh.n_triangles() >= 16.0;
+  return area_px / in_view >= 16.0;
 }
 
 std::array<std::uint8_t, 3> cell_colour(const std::vector<double>& cell_value, Index t,
@@ -117,6 +150,7 @@ void svg_triangles(OutputFile& out, const Mesh& m, const std::vector<double>& va
   else
     out.put("<g stroke=\"none\">\n");
   for (Index t = 0; t < m.n_triangles(); ++t) {
+    if (!io_detail::triangle_in_view(m, t, L)) continue;
     out.put("<polygon points=\"");
     for (int j = 0; j < 3; ++j) {
       const double* p = m.point(m.triangles[3 * t + j]);
@@ -138,6 +172,7 @@ void svg_boundary(OutputFile& out, const Mesh& m, const PictureLayout& L) {
   for (Index e = 0; e < m.n_edges(); ++e) {
     const double* a = m.point(m.edges[2 * e]);
     const double* b = m.point(m.edges[2 * e + 1]);
+    if (!io_detail::segment_in_view(a, b, L)) continue;
     out.put('M');
     put_fixed(out, L.px(a[0]));
     out.put(' ');
@@ -194,7 +229,7 @@ void write_svg(const std::string& path, const Mesh& mesh, const std::vector<doub
                const PictureOptions& options) {
   io_detail::check_picture_input(path, mesh, cell_value, options);
   const double margin = 20, title_h = options.title.empty() ? 0 : 30;
-  const PictureLayout L = io_detail::picture_layout(mesh, options.width, margin, margin + title_h);
+  const PictureLayout L = io_detail::picture_layout(mesh, options, margin, margin + title_h);
   const double legend_w = cell_value.empty() ? 0 : 110;
   OutputFile out(path);
   out.put("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"");
@@ -207,8 +242,19 @@ void write_svg(const std::string& path, const Mesh& mesh, const std::vector<doub
     put_text(out, options.title);
     out.put("</text>\n");
   }
+  // the mesh is clipped to its area (a window cuts triangles at its sides)
+  out.put("<clipPath id=\"view\"><rect x=\"");
+  put_fixed(out, L.left);
+  out.put("\" y=\"");
+  put_fixed(out, L.top);
+  out.put("\" width=\"");
+  put_fixed(out, L.width);
+  out.put("\" height=\"");
+  put_fixed(out, L.height);
+  out.put("\"/></clipPath>\n<g clip-path=\"url(#view)\">\n");
   svg_triangles(out, mesh, cell_value, L, options);
   svg_boundary(out, mesh, L);
+  out.put("</g>\n");
   if (!cell_value.empty()) svg_legend(out, L, options);
   out.put("</svg>\n");
   out.commit();

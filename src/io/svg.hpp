@@ -4,7 +4,8 @@
 ///
 /// Triangles are filled by a colour map of one value per triangle (e.g. the quality in [0,1]);
 /// edges are thin dark lines, boundary edges (the mesh's edge array) thicker black lines.
-/// The picture keeps the aspect ratio of the mesh's bounding box, scaled to a fixed width.
+/// The picture keeps the aspect ratio of the mesh's bounding box (or of the window, when one is
+/// set: a zoom on a layer), scaled to a fixed width; what lies outside the window is clipped.
 ///
 /// Colour map, piecewise linear in t = (value - value_min) / (value_max - value_min), clamped:
 ///   t = 0 red (200,30,30), 0.35 orange (240,140,30), 0.6 yellow (230,210,50),
@@ -28,6 +29,10 @@ struct PictureOptions {
   /// Thin edges; left out automatically when triangles average under 4 pixels across (they
   /// would paint the picture dark).
   bool draw_edges = true;
+  /// x0, y0, x1, y1: the rectangle of the plane to draw (x1 > x0, y1 > y0); all zero: the mesh's
+  /// bounding box.
+  std::array<double, 4> window{};
+  bool has_window() const { return window[0] != 0 || window[1] != 0 || window[2] != 0 || window[3] != 0; }
 };
 
 using SvgOptions = PictureOptions;

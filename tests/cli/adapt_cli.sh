@@ -50,6 +50,11 @@ expect_rc 0 "render svg" "$ANISO" render "$W/out.mesh" --metric "$W/res.sol" -o 
 grep -q "<svg" "$W/p.svg" && pass "svg content" || fail "svg content"
 expect_rc 0 "render png" "$ANISO" render "$W/out.mesh" -o "$W/p.png"
 head -c 8 "$W/p.png" | od -An -c | grep -q "P   N   G" && pass "png signature" || fail "png signature"
+expect_rc 0 "render a window" "$ANISO" render "$W/out.mesh" -o "$W/w.svg" --window 0.4 0.4 0.6 0.6 --width 400
+[ "$(grep -c '<polygon' "$W/w.svg")" -lt "$(grep -c '<polygon' "$W/p.svg")" ] && pass "a window draws fewer triangles" \
+  || fail "window: $(grep -c '<polygon' "$W/w.svg") polygons"
+expect_rc 2 "render: an empty window" "$ANISO" render "$W/out.mesh" -o "$W/bad.svg" --window 0.6 0.4 0.4 0.6
+[ -e "$W/bad.svg" ] && fail "render wrote a picture for a bad window" || pass "no picture for a bad window"
 
 # adapt with --vtu and --svg writes all outputs
 expect_rc 0 "adapt --vtu --svg" "$ANISO" adapt "$W/in.mesh" -o "$W/all.mesh" --vtu "$W/all.vtu" --svg "$W/all.svg"

@@ -160,6 +160,71 @@ TEST(Svg, PolygonsColoursTitleLegendAndAspect) {
   EXPECT_FALSE(has(read_text(dir + "/b.svg"), "linearGradient"));
 }
 
+// Centroid of triangle t.
+std::array<double, 2> centroid(const Mesh& m, Index t) {
+  std::array<double, 2> c{0, 0};
+  for (int j = 0; j < 3; ++j)
+    for (int k = 0; k < 2; ++k) c[k] += m.point(m.triangles[3 * t + j])[k] / 3;
+  return c;
+}
+
+TEST(Png, WindowZoomsAndClipsToTheMeshArea) {
+  const Mesh m = square_grid(4, 4);
+  std::vector<double> q;
+  for (Index t = 0; t < m.n_triangles(); ++t) q.push_back(t / 31.0);
+  PictureOptions o;
+  o.width = 200;
+  o.window = {0.25, 0.25, 0.75, 0.75};
+  o.draw_edges = false;
+  const RgbImage img = render_mesh_image(m, q, o);
+  EXPECT_EQ(img.width, 200 + 20 + 45);
+  EXPECT_EQ(img.height, 200 + 20);
+  int checked = 0;
+  for (Index t = 0; t < m.n_triangles(); ++t) {
+    const auto c = centroid(m, t);
+    if (c[0] < 0.3 || c[0] > 0.7 || c[1] < 0.3 || c[1] > 0.7) continue;
+    const int px = static_cast<int>(10 + (c[0] - 0.25) * 400), py = static_cast<int>(10 + (0.75 - c[1]) * 400);
+    const std::uint8_t* p = &img.rgb[(static_cast<std::size_t>(py) * img.width + px) * 3];
+    EXPECT_EQ((std::array<std::uint8_t, 3>{p[0], p[1], p[2]}), colormap(q[t])) << t;
+    ++checked;
+  }
+  EXPECT_GE(checked, 4);
+  // The margins stay white although triangles extend past the window on every side.
+  for (const auto& xy : {std::array<int, 2>{5, 100}, {100, 5}, {214, 100}, {100, 214}}) {
+    const std::uint8_t* p = &img.rgb[(static_cast<std::size_t>(xy[1]) * img.width + xy[0]) * 3];
+    EXPECT_EQ(p[0] + p[1] + p[2], 3 * 255) << xy[0] << "," << xy[1];
+  }
+}
+
+TEST(Png, ExtremeZoomIsOneColourAndQuick) {
+  // A window 1e-7 wide puts every vertex ~1e9 pixels away: the fill and the edges must be
+  // clipped before they are walked.
+  const Mesh m = square_grid(2, 2);
+  std::vector<double> q(m.n_triangles(), 1.0);
+  PictureOptions o;
+  o.width = 100;
+  o.window = {0.3, 0.1, 0.3000001, 0.1000001};
+  const RgbImage img = render_mesh_image(m, q, o);
+  const std::uint8_t* p = &img.rgb[(static_cast<std::size_t>(50) * img.width + 50) * 3];
+  EXPECT_EQ((std::array<std::uint8_t, 3>{p[0], p[1], p[2]}), colormap(1.0));
+}
+
+TEST(Svg, WindowDrawsTheTrianglesInViewClipped) {
+  const std::string dir = testing::temp_dir("svg-window");
+  const Mesh m = square_grid(4, 4);
+  PictureOptions o;
+  o.window = {0.0, 0.0, 0.25, 0.25};
+  write_svg(dir + "/a.svg", m, {}, o);
+  const std::string s = read_text(dir + "/a.svg");
+  std::size_t polygons = 0;
+  for (std::size_t at = 0; (at = s.find("<polygon", at)) != std::string::npos; ++at) ++polygons;
+  // the cell [0, 0.25]² (2 triangles) and the triangles touching it: 8 around its three inner
+  // sides and corner, of the 32
+  EXPECT_GE(polygons, 2u);
+  EXPECT_LT(polygons, 16u);
+  EXPECT_TRUE(has(s, "clip-path=\"url(#view)\""));
+}
+
 TEST(Picture, VolumeMeshIsRefused) {
   const std::string dir = testing::temp_dir("svg-3d");
   const std::string msg = input_error_of([&] { write_svg(dir + "/a.svg", cube_grid(1, 1, 1), {}); });
