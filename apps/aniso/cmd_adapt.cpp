@@ -20,13 +20,14 @@ namespace aniso::cli {
 namespace {
 
 struct AdaptArgs {
-  std::string input, metric, output, vtu, svg, interp = "log", hgrad_space = "mixed";
+  std::string input, metric, output, vtu, svg, interp = "log", hgrad_space;  // "": the path's own default
   AdaptMeshOptions opt;
   bool no_angle = false, json = false, check = false;
   int verbose = 1;
   std::string function;  // --function: the a priori loop instead of a metric
   HessianCliArgs h;
   int cycles = 5;
+  bool hgrad_given = false;  // --hgrad on the command line (else each path has its default)
 };
 
 /// Writes the mesh, its metric (.sol beside it) and the optional pictures, all or nothing.
@@ -52,10 +53,12 @@ int run_adapt_function(AdaptArgs& a) {
   a.opt.mesh_source = a.input;
   a.h.hmin = a.opt.hmin;
   a.h.hmax = a.opt.hmax;
-  a.h.hgrad = a.opt.hgrad;
+  a.h.hgrad = a.hgrad_given ? a.opt.hgrad : kFunctionGradation;
   a.h.anisomax = a.opt.max_aspect;
   FunctionAdaptOptions fo;
   fo.metric = hessian_metric_options(a.h);
+  if (!a.hgrad_space.empty())  // else the Hessian metric's own rule (metric space; see hessian_metric.hpp)
+    fo.metric.hgrad_space = a.hgrad_space == "metric" ? GradationSpace::kMetric : GradationSpace::kMixed;
   fo.hessian = function_hessian_options(a.h);
   fo.adapt = a.opt;
   fo.cycles = a.cycles;
@@ -162,14 +165,16 @@ Command add_adapt(CLI::App& root) {
   app->add_option("-o,--output", args->output, "output mesh (.mesh, .meshb, .msh); default IN.o.mesh");
   app->add_option("--hmin", args->opt.hmin, "smallest size");
   app->add_option("--hmax", args->opt.hmax, "largest size (also the size when no metric is given)");
-  app->add_option("--hgrad", args->opt.hgrad, "gradation (default 1.3; -1: off)");
+  app->add_option("--hgrad", args->opt.hgrad, "gradation (default 1.3; with --function 1.5; -1: off)")
+      ->each([args](const std::string&) { args->hgrad_given = true; });
   app->add_option("--hausd", args->opt.hausd, "max distance a boundary may move (default 0.01)");
   app->add_option("--aspect-max", args->opt.max_aspect, "largest aspect ratio of the metric");
   auto* angle = app->add_option("--angle", args->opt.angle_deg, "ridge angle in degrees (default 45)");
   app->add_flag("--no-angle", args->no_angle, "no angle detection: only the file's corners")->excludes(angle);
   app->add_option("--lmax", args->opt.split_length, "split edges longer than this in the metric (default √2; collapse below 1/lmax)");
   app->add_option("--hgrad-space", args->hgrad_space,
-                  "gradation rule: mixed (default: sizes grow with distance) or metric (Alauzet's metric space)")
+                  "gradation rule: mixed (default: sizes grow with distance) or metric (Alauzet's metric space; "
+                  "the default with --function)")
       ->check(CLI::IsMember({"mixed", "metric"}));
   app->add_option("--interp", args->interp, "metric interpolation between input vertices: log (default) or size")
       ->check(CLI::IsMember({"log", "size"}));

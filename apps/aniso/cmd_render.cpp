@@ -33,7 +33,16 @@ int run_render(const RenderArgs& a) {
   if (mesh.dim != 2) throw InputError(a.input, 0, "render draws planar meshes only");
   std::vector<double> quality;
   const bool have_metric = !a.metric.empty() || !default_metric_path(a.input).empty();
-  if (have_metric) quality = triangle_qualities(mesh, load_metric(mesh, a.input, a.metric, 0, log, nullptr));
+  if (have_metric) {
+    try {
+      quality = triangle_qualities(mesh, load_metric(mesh, a.input, a.metric, 0, log, nullptr));
+    } catch (const InputError& e) {
+      // A .sol found next to the mesh need not be a metric (`aniso solve` writes the solution
+      // u as solution.sol): draw without colours then. A metric given with --metric must load.
+      if (!a.metric.empty()) throw;
+      log.warn(std::string("not colouring by quality: ") + e.what());
+    }
+  }
   const std::string ext = a.output.size() > 4 ? a.output.substr(a.output.size() - 4) : "";
   o.title = a.input;
   if (ext == ".png")

@@ -41,6 +41,17 @@ struct CycleStats {
   std::string unmet;                   ///< the metric's or the engine's unmet targets, if any
 };
 
+/// The gradation `aniso adapt --function` uses unless told otherwise: 1.5, not the 1.3 of metric
+/// adaptation (MMG's default). Graded at 1.3, a thin layer's halo takes much of a small budget:
+/// from 20x20, the circular front tanh(50(r − 0.25)) had L2 errors 1.4e-2, 5.6e-3, 1.7e-3, 2.6e-4
+/// at N = 1000, 2000, 4000, 16000, and 9.9e-3, 2.8e-3, 1.1e-3, 2.4e-4 at 1.5; a layer of width
+/// 1/200 5.8e-4 → 3.6e-4 at 4000; f2 within ±10% (and 2.0e-5 → 1.1e-5 at 1000); three smooth or
+/// singular functions within 4%. Counts stayed within 12% of N over f2 and the front from 20², 40²
+/// and 100² starts, N = 1000–64000 (at 1.3: 18%; at 1.8, BAMG adaptmesh's ratio: 19%, with lower
+/// errors still on the front). The solve loop keeps 1.3: at 1.8 its e_tot was no better on
+/// either benchmark.
+constexpr double kFunctionGradation = 1.5;
+
 struct FunctionAdaptOptions {
   /// The metric: target N or ε, norm p, value/gradient, iso, hmin/hmax/aspect, hgrad. The same
   /// bounds and gradation are passed to the engine.
