@@ -10,6 +10,9 @@ assert r["e_tot"] < 0.1 * r["cycles"][0]["e_tot"], (r["e_tot"], r["cycles"][0]["
 PY
 for f in solution.mesh solution.sol solution.vtu report.json; do [ -s "$W/bl/$f" ] || fail "missing $f"; done
 grep -q "SolAtVertices" "$W/bl/solution.sol" && pass "u written as a .sol" || fail "solution.sol content"
+# solution.sol beside solution.mesh is u, not a metric: render draws the mesh uncoloured
+expect_rc 0 "render the solution mesh" "$ANISO" render "$W/bl/solution.mesh" -o "$W/bl.svg" -v 0
+grep -q "linearGradient" "$W/bl.svg" && fail "render coloured the mesh by u taken as a metric" || pass "rendered uncoloured"
 expect_rc 0 "convection-diffusion, 2 cycles to 1000" "$ANISO" solve "$SRC/examples/convection_diffusion.json" -o "$W/cd" --cycles 2 --target 1000 -v 0
 
 # HDE in the loop. The convection-diffusion data jump at the corner (0, 1): the recovered
