@@ -10,7 +10,7 @@ can be told apart from the implementation:
   * the P1 interpolant of f on an element of size h errs by f''(x - x0)(x1 - x)/2, so the squared L2
     error is the integral of (f'' h^2)^2 / 120;
   * metric sizing: the L2-optimal h proportional to |f''|^(-2/5), capped at the domain length and
-    graded with Aniso's default hgrad 1.3 (dh/dx <= ln 1.3), scaled to N;
+    graded with the gradation of `aniso adapt --function`, 1.5 (dh/dx <= ln 1.5), scaled to N;
   * HDE sizing: unit edges on the lifted curve (x, s_f f, s_g f') in R^3, i.e.
     h = L / sqrt(1 + s_f^2 f'^2 + s_g^2 f''^2), scaled to N -- with s_f and s_g chosen by an
     oracle: the pair with the smallest error over a 40 x 40 logarithmic grid, refined around the
@@ -21,7 +21,7 @@ N (L only scales it), the graded metric's does, so the ratio grows with N. It is
 sizing rules, not a bound on 2D meshes: those add a tangential penalty for HDE (G >= I caps an
 element's length along a straight layer at L, where the metric stretches it across the domain:
 f2's measured ratio is 10^3) and depart from the ideal metric sizing in their own ways (the
-circle front's measured ratios, 1.29 at N = 4000 and 2.37 at 16000, are below this model's).
+circle front's measured ratios, 1.95 at N = 4000 and 2.6 at 16000, are below this model's).
 
 Usage: bench/hde_sizing_model.py [--section]   (--section: write the "hde-sizing-model" section
 of bench/RESULTS.md through bench/update_section.py; needs python3-numpy)
@@ -46,7 +46,7 @@ def l2_error(h, f2, w, n):
     return np.sqrt(np.sum(w * (f2 * h * h) ** 2) / 120.0)
 
 
-def metric_error(x, f2, w, n, hgrad=1.3):
+def metric_error(x, f2, w, n, hgrad=1.5):
     length = x[-1] - x[0]
     shape = np.maximum(np.abs(f2), 1e-300) ** -0.4
 
@@ -98,7 +98,7 @@ def main():
              ("tanh(1000 x) (a layer as thin as issue 5's)", tanh_layer(1000.0))]
     rows = ["Written by `bench/hde_sizing_model.py` (a model, not a timing): 1D continuous meshes, "
             "L2 interpolation error of the best HDE sizing (oracle scales s_f, s_g) over that of the "
-            "L2-optimal Hessian sizing (hmax = domain, hgrad 1.3), at equal element counts N.", "",
+            "L2-optimal Hessian sizing (hmax = domain, hgrad 1.5), at equal element counts N.", "",
             "| profile | N = 40 | N = 80 | N = 160 |", "|---|---|---|---|"]
     for name, (x, f1, f2) in cases:
         w = np.gradient(x)

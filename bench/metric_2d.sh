@@ -91,7 +91,7 @@ PYEOF
   echo "Written by \`bench/metric_2d.sh\` on $(date -u +%Y-%m-%d): $(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)), Release build (\`-O3 -DNDEBUG\`), FreeFEM $(dpkg-query -W -f='${Version}' freefem++ 2>/dev/null || echo '?')."
   echo
   echo "A priori loop: adapt to a known function, 5 cycles of (metric from f at the current vertices; adapt), default options"
-  echo "(Aniso: \`aniso adapt START --function F --target N\`: recovered Hessian + element sampling, L2-optimal metric, hgrad 1.3;"
+  echo "(Aniso: \`aniso adapt START --function F --target N\`: recovered Hessian + element sampling, L2-optimal metric, hgrad 1.5 (its default with --function);"
   echo "BAMG: \`adaptmesh(Th, f, err=ε)\` with its defaults, ε tuned until its count is within 5% of Aniso's from 20x20)."
   echo "L2 and max of f − Πf: \`aniso error\` (lattice of order 8 + refinement, degree-8 quadrature on 4 sub-triangles) and meshcheck.py (16 points per element)."
   echo "σmax = max over triangles of longest edge / height on it. Seconds: Aniso's whole command (5 cycles, read, write, per-cycle error);"
@@ -99,7 +99,7 @@ PYEOF
   echo "BAMG's defaults include a gradation ratio 1.8 and a metric of the *relative* error |H|/max(cutoff, |f|) of f rescaled to [0, 1];"
   echo "on f2 its count after 5 cycles is neither monotone nor smooth in err (err = 3.7037037037037035e-4 gives 1109 triangles,"
   echo "3.703703703703702e-4 gives 1444), so the row keeps the closest of up to 18 tuning runs, which may miss the 5% window."
-  echo "Aniso's default gradation is MMG's 1.3; rows with BAMG's 1.8 are given too. HDE rows: \`aniso hde START --function F --target N\`"
+  echo "Aniso's default gradation with --function is 1.5 (1.3, MMG's, for metric adaptation); rows with BAMG's 1.8 are given too. HDE rows: \`aniso hde START --function F --target N\`"
   echo "(4 cycles; the lift's strength chosen so that the lifted area is 4 times the planar one, or fixed by \`--strength\`), no metric."
 } >"$out"
 

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Regenerates the README's pictures (besides demo.svg, which `make demo` writes) with the built
+# tool: the circular front tanh(50(r − 0.25)) at 2000 triangles from a 20x20 grid, by the Hessian
+# metric (`aniso adapt --function`) and by HDE (`aniso hde`), and a zoom on the corner (1, 1) of
+# the boundary-layer problem's metric solve loop (examples/boundary_layers.json).
+# Usage: docs/images/make_images.sh [ANISO]   (default build/bin/aniso)
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+ANISO=${1:-$root/build/bin/aniso}
+W=$(mktemp -d); trap 'rm -rf "$W"' EXIT
+CIRCLE='tanh(50*(sqrt((x-0.5)^2+(y-0.5)^2)-0.25))'
+"$ANISO" generate square 20 -o "$W/s20.mesh" >/dev/null
+"$ANISO" adapt "$W/s20.mesh" --function "$CIRCLE" --target 2000 -o "$W/metric.mesh" -v -1
+rm -f "$W/metric.sol"  # uncoloured, as the HDE mesh (which has no metric)
+"$ANISO" hde "$W/s20.mesh" --function "$CIRCLE" --target 2000 -o "$W/hde.mesh" -v -1
+"$ANISO" render "$W/metric.mesh" -o "$here/circle_metric.svg" --width 360 -v 0
+"$ANISO" render "$W/hde.mesh" -o "$here/circle_hde.svg" --width 360 -v 0
+"$ANISO" solve "$root/examples/boundary_layers.json" -o "$W/bl" -v -1
+"$ANISO" render "$W/bl/solution.mesh" -o "$here/boundary_layers_corner.svg" --window 0.95 0.95 1 1 --width 360 -v -1
+for m in metric hde; do
+  echo "$m: $("$ANISO" error "$W/$m.mesh" --function "$CIRCLE" --json -v -1)"
+done
