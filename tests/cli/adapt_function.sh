@@ -32,6 +32,12 @@ expect_rc 0 "--error-norm linf" "$ANISO" adapt "$W/s.mesh" --function "$CIRCLE" 
 expect_rc 0 "--error-norm h1 with bounds and MMG spellings" "$ANISO" adapt "$W/s.mesh" --function "$CIRCLE" --target 1500 --cycles 2 --error-norm h1 -hmin 1e-3 -hmax 0.2 -hgrad 1.5 -o "$W/h.mesh" -v -1
 
 # without --function the metric path is as before: the analytic metric file drives the engine
+# the gradation of the function path: 1.5 unless --hgrad says otherwise, and --hgrad-space reaches it
+g() { "$ANISO" adapt "$W/s.mesh" --function "$CIRCLE" --target 1500 --cycles 2 -o "$W/$1.mesh" -v -1 "${@:2}"; }
+g g_default; g g15 --hgrad 1.5; g g13 --hgrad 1.3; g g_mixed --hgrad-space mixed
+cmp -s "$W/g_default.mesh" "$W/g15.mesh" && pass "--function grades at 1.5 by default" || fail "default gradation is not 1.5"
+cmp -s "$W/g_default.mesh" "$W/g13.mesh" && fail "--hgrad 1.3 changed nothing" || pass "--hgrad overrides the function default"
+cmp -s "$W/g_default.mesh" "$W/g_mixed.mesh" && fail "--hgrad-space ignored by --function" || pass "--hgrad-space reaches the function path"
 expect_rc 0 "metric path unchanged" "$ANISO" adapt "$W/s.mesh" --metric "$W/analytic.sol" -o "$W/m.mesh" -v -1
 [ -s "$W/m.mesh" ] && pass "metric path output" || fail "metric path output missing"
 finish
