@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `make bench`: every benchmark in one go, each writing its own section of bench/RESULTS.md.
-# The end-to-end scripts install freefem++ (BAMG) when it is missing. About 40 minutes here.
+# The end-to-end scripts install freefem++ (BAMG) when it is missing. Tens of minutes here
+# (metric_2d.sh alone about 7: it tunes BAMG's err to each count).
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
