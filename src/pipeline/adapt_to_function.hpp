@@ -41,7 +41,7 @@ struct CycleStats {
   std::string unmet;                   ///< the metric's or the engine's unmet targets, if any
 };
 
-/// The gradation `aniso adapt --function` uses unless told otherwise: 1.5, not the 1.3 of metric
+/// The gradation of the a priori loop (and `aniso adapt --function`) unless told otherwise: 1.5, not the 1.3 of metric
 /// adaptation (MMG's default). Graded at 1.3, a thin layer's halo takes much of a small budget:
 /// from 20x20, the circular front tanh(50(r − 0.25)) had L2 errors 1.4e-2, 5.6e-3, 1.7e-3, 2.6e-4
 /// at N = 1000, 2000, 4000, 16000, and 9.9e-3, 2.8e-3, 1.1e-3, 2.4e-4 at 1.5; a layer of width
@@ -53,9 +53,13 @@ struct CycleStats {
 constexpr double kFunctionGradation = 1.5;
 
 struct FunctionAdaptOptions {
-  /// The metric: target N or ε, norm p, value/gradient, iso, hmin/hmax/aspect, hgrad. The same
-  /// bounds and gradation are passed to the engine.
-  HessianMetricOptions metric;
+  /// The metric: target N or ε, norm p, value/gradient, iso, hmin/hmax/aspect, hgrad (here
+  /// kFunctionGradation by default). The same bounds and gradation are passed to the engine.
+  HessianMetricOptions metric = [] {
+    HessianMetricOptions m;
+    m.hgrad = kFunctionGradation;
+    return m;
+  }();
   /// Engine options; its hmin, hmax, max_aspect and hgrad are overwritten from `metric`.
   AdaptMeshOptions adapt;
   FunctionHessianOptions hessian;
