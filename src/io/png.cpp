@@ -209,13 +209,15 @@ RgbImage render_mesh_image(const Mesh& mesh, const std::vector<double>& cell_val
     canvas.triangle(p[0], p[1], p[2], io_detail::cell_colour(cell_value, t, options));
   }
   if (io_detail::edges_visible(mesh, L, options))
-    for (Index t = 0; t < mesh.n_triangles(); ++t)
+    for (Index t = 0; t < mesh.n_triangles(); ++t) {
+      if (!io_detail::triangle_in_view(mesh, t, L)) continue;
       for (int j = 0; j < 3; ++j) {
         double a[2], b[2];
         pixel(mesh.triangles[3 * t + j], a);
         pixel(mesh.triangles[3 * t + (j + 1) % 3], b);
         canvas.line(a, b, {60, 60, 60}, 1);
       }
+    }
   for (Index e = 0; e < mesh.n_edges(); ++e) {
     double a[2], b[2];
     pixel(mesh.edges[2 * e], a);

@@ -1,8 +1,8 @@
-#include <cstdint>
 #include "mesh/locate.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "core/predicates.hpp"

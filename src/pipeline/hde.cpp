@@ -313,16 +313,17 @@ HdeResult adapt_hde(const Mesh& start, const LiftSource2& source, const HdeOptio
   Mesh mesh = start;
   EmbeddingScales sc;
   double count_factor = 1;
+  const bool area_rule = opt.scale == 0 && opt.area_ratio > 0;  // s0 from the area ratio (hde_scales)
   for (int c = 0; c < opt.cycles; ++c) {
     Stopwatch sw;
     HdeCycle cy;
     // the scales again on each cycle's mesh: an area ratio measured on a start that misses a
     // layer is corrected once the layer is resolved
-    if (c == 0 || (opt.scale == 0 && opt.area_ratio > 0)) sc = hde_scales(mesh, source, opt);
+    if (c == 0 || area_rule) sc = hde_scales(mesh, source, opt);
     cy.s_f = sc.s_f;
     // with the area rule the lifted area is κ |Ω| by construction
-    cy.lifted_area = opt.scale == 0 && opt.area_ratio > 0 && sc.s_f > 0 ? opt.area_ratio * planar_area(mesh)
-                                                                        : lifted_area(mesh, source, sc.s_f, sc.s_g);
+    cy.lifted_area = area_rule && sc.s_f > 0 ? opt.area_ratio * planar_area(mesh)
+                                             : lifted_area(mesh, source, sc.s_f, sc.s_g);
     sc.length = opt.length > 0 ? opt.length
                                : count_factor * std::sqrt(4.0 * cy.lifted_area / (std::sqrt(3.0) * opt.target));
     sc.min_size = opt.hmin;

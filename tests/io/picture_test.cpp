@@ -218,10 +218,9 @@ TEST(Svg, WindowDrawsTheTrianglesInViewClipped) {
   const std::string s = read_text(dir + "/a.svg");
   std::size_t polygons = 0;
   for (std::size_t at = 0; (at = s.find("<polygon", at)) != std::string::npos; ++at) ++polygons;
-  // the cell [0, 0.25]² (2 triangles) and the triangles touching it: 8 around its three inner
-  // sides and corner, of the 32
-  EXPECT_GE(polygons, 2u);
-  EXPECT_LT(polygons, 16u);
+  // the 2 triangles of the cell [0, 0.25]² and the 6 of the three cells whose boxes touch it
+  // (bounding boxes are tested, closed), of the 32
+  EXPECT_EQ(polygons, 8u);
   EXPECT_TRUE(has(s, "clip-path=\"url(#view)\""));
 }
 
