@@ -95,10 +95,13 @@ Command add_hde(CLI::App& root) {
   app->add_option("--function", args->function, "f(x, y), e.g. \"tanh(60*x)-tanh(60*(x-y)-30)\"");
   app->add_option("--field", args->field, "f at the vertices (.sol scalar): ∇f and H recovered");
   app->add_option("--scale", args->opt.scale, "s: lift (x, y, s f, s f_x, s f_y) in the data's units (default: normalised)");
-  app->add_option("--strength", args->opt.strength, "s0 of the normalised lift (fixed; default: from --area-ratio)")
-      ->each([args](const std::string&) { args->opt.area_ratio = 0; });
+  auto* strength =
+      app->add_option("--strength", args->opt.strength, "s0 of the normalised lift (fixed; default: from --area-ratio)")
+          ->each([args](const std::string&) { args->opt.area_ratio = 0; });
+  // one rule for s0: given both, whichever CLI11 applied last would silently win
   app->add_option("--area-ratio", args->opt.area_ratio,
-                  "kappa: s0 chosen on every cycle so that the lifted area is kappa times the planar one (default 4)");
+                  "kappa: s0 chosen on every cycle so that the lifted area is kappa times the planar one (default 4)")
+      ->excludes(strength);
   app->add_option("--length", args->opt.length, "target edge length L in R5");
   app->add_option("--target", args->opt.target, "target element count N (L from the lifted area)");
   app->add_option("--cycles", args->opt.cycles, "adaptations, the area measured again each time (default 4)");

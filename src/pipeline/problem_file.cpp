@@ -120,6 +120,8 @@ void read_loop(const Reader& r, const json& j, LoopSpec& s) {
   if (j.contains("hgrad")) s.hgrad = r.number(j["hgrad"], "adapt.hgrad");
   if (j.contains("hmin")) s.hmin = r.number(j["hmin"], "adapt.hmin");
   if (j.contains("hmax")) s.hmax = r.number(j["hmax"], "adapt.hmax");
+  if (j.contains("strength") && j.contains("area_ratio"))
+    r.fail("adapt.area_ratio", "give strength (a fixed s0) or area_ratio (s0 from the lifted area), not both");
   if (j.contains("strength")) {
     s.strength = r.number(j["strength"], "adapt.strength");
     s.area_ratio = 0;  // a fixed strength replaces the area rule

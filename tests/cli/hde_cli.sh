@@ -38,6 +38,7 @@ expect_rc 0 "hde --strength fixes s0" "$ANISO" hde "$W/g.mesh" --function "$F2" 
 $PY -c "import json; c=json.load(open('$W/out'))['cycles']; assert len({round(x['s_f'], 12) for x in c}) == 1 and abs(c[0]['s_f'] - 0.05 / 2) < 1e-6, c" \
   && pass "--strength 0.05 gives s_f = 0.05 D / R on every cycle" || fail "--strength: $(head -c 600 "$W/out")"
 
+expect_rc 2 "--strength with --area-ratio is refused" "$ANISO" hde "$W/g.mesh" --function "$F2" --strength 0.1 --area-ratio 4 --target 100 -o "$W/bad.mesh"
 expect_rc 2 "--area-ratio 0.5 is refused" "$ANISO" hde "$W/g.mesh" --function "$F2" --area-ratio 0.5 --target 100 -o "$W/bad.mesh"
 grep -q "area-ratio" "$W/err" && [ ! -e "$W/bad.mesh" ] && pass "the message names --area-ratio, no output" || fail "area-ratio message: $(cat "$W/err")"
 finish

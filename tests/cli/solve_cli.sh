@@ -50,6 +50,7 @@ bad() {  # NAME EXPECTED-TEXT JSON
 bad not_json "JSON" '{"mesh": {"square": 4}, "boundary": [}'
 bad unknown_key "unknown key" '{"mesh": {"square": 4}, "boundary": [], "equaton": {}}'
 bad no_boundary "boundary" '{"mesh": {"square": 4}}'
+bad strength_and_area_ratio "not both" '{"mesh": {"square": 4}, "boundary": [], "adapt": {"method": "hde", "strength": 0.1, "area_ratio": 4}}'
 bad bad_expression "equation.f" '{"mesh": {"square": 4}, "boundary": [{"ref": 1, "dirichlet": 0}], "equation": {"f": "sin(x"}}'
 bad bad_method "adapt.method" '{"mesh": {"square": 4}, "boundary": [{"ref": 1, "dirichlet": 0}], "adapt": {"method": "magic"}}'
 bad both_conditions "dirichlet" '{"mesh": {"square": 4}, "boundary": [{"ref": 1, "dirichlet": 0, "neumann": 1}]}'
