@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "adapt/adapt_mesh.hpp"
+#include "adapt/adapt_to_metric.hpp"
 #include "mesh/generate.hpp"
 #include "mesh/locate.hpp"
 
@@ -28,12 +28,12 @@ void BM_AdaptLinear2d(benchmark::State& state) {
   const double k = static_cast<double>(state.range(0));
   const Mesh start = square_grid(static_cast<int>(state.range(1)), static_cast<int>(state.range(1)));
   const std::vector<double> metric = linear_2d_metric(start, k);
-  AdaptMeshOptions opt;
+  AdaptToMetricOptions opt;
   opt.hgrad = -1;
   opt.log.verbosity = -1;
   Index tris = 0;
   for (auto _ : state) {
-    const AdaptMeshResult r = adapt_planar(start, metric, "bench", opt);
+    const AdaptToMetricResult r = adapt_to_metric<2>(start, metric, "bench", opt);
     tris = r.mesh.n_triangles();
     benchmark::DoNotOptimize(tris);
   }
@@ -48,11 +48,11 @@ void BM_AdaptUniform(benchmark::State& state) {
   const Mesh start = square_grid(10, 10);
   std::vector<double> metric(3 * static_cast<size_t>(start.n_vertices()), 0.0);
   for (Index v = 0; v < start.n_vertices(); ++v) metric[3 * v] = metric[3 * v + 2] = 1 / (h * h);
-  AdaptMeshOptions opt;
+  AdaptToMetricOptions opt;
   opt.log.verbosity = -1;
   Index tris = 0;
   for (auto _ : state) {
-    tris = adapt_planar(start, metric, "bench", opt).mesh.n_triangles();
+    tris = adapt_to_metric<2>(start, metric, "bench", opt).mesh.n_triangles();
     benchmark::DoNotOptimize(tris);
   }
   state.counters["tris/s"] = benchmark::Counter(static_cast<double>(tris), benchmark::Counter::kIsIterationInvariantRate);

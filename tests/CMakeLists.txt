@@ -27,7 +27,6 @@ aniso_test_layer(metric DEPS aniso_metric Eigen3::Eigen)
 aniso_test_layer(io DEPS aniso_io)
 aniso_test_layer(model DEPS aniso_model)
 aniso_test_layer(adapt DEPS aniso_adapt aniso_io)
-aniso_test_layer(adapt3d DEPS aniso_adapt3d aniso_io)
 aniso_test_layer(fem DEPS aniso_fem aniso_io)
 aniso_test_layer(pipeline DEPS aniso_pipeline)
 

@@ -1,12 +1,11 @@
-// aniso adapt: metric-driven adaptation of a planar mesh (MMG-compatible command line).
+// aniso adapt: metric-driven adaptation of a planar or tetrahedral mesh (MMG-compatible command line).
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
 #include <nlohmann/json.hpp>
 
-#include "adapt/adapt_mesh.hpp"
-#include "adapt_3d_cli.hpp"
+#include "adapt/adapt_to_metric.hpp"
 #include "cli.hpp"
 #include "io/mesh_io.hpp"
 #include "io/svg.hpp"
@@ -21,7 +20,7 @@ namespace {
 
 struct AdaptArgs {
   std::string input, metric, output, vtu, svg, interp = "log", hgrad_space;  // "": the path's own default
-  AdaptMeshOptions opt;
+  AdaptToMetricOptions opt;
   bool no_angle = false, json = false, check = false;
   int verbose = 1;
   std::string function;  // --function: the a priori loop instead of a metric
@@ -32,13 +31,14 @@ struct AdaptArgs {
 
 /// Writes the mesh, its metric (.sol beside it) and the optional pictures, all or nothing.
 void write_adapt_outputs(const AdaptArgs& a, const Mesh& mesh, const std::vector<double>& metric) {
+  const int dim = mesh.dim;
   OutputBatch batch;
   write_mesh(batch.add(a.output), mesh);
   const std::string sol = sibling_sol_path(a.output);
-  if (!sol.empty()) write_medit_sol(batch.add(sol), 2, {metric_field(metric, 2)});
-  if (!a.vtu.empty()) write_vtu(batch.add(a.vtu), mesh, {tensor_array("metric", metric, 2)},
-                                {{"quality", 1, triangle_qualities(mesh, metric)}});
-  if (!a.svg.empty()) write_svg(batch.add(a.svg), mesh, triangle_qualities(mesh, metric), {});
+  if (!sol.empty()) write_medit_sol(batch.add(sol), dim, {metric_field(metric, dim)});
+  if (!a.vtu.empty()) write_vtu(batch.add(a.vtu), mesh, {tensor_array("metric", metric, dim)},
+                                {{"quality", 1, cell_qualities(mesh, metric)}});
+  if (!a.svg.empty()) write_svg(batch.add(a.svg), mesh, cell_qualities(mesh, metric), {});
   batch.commit();
 }
 
@@ -118,22 +118,11 @@ int run_adapt(AdaptArgs& a) {
     check_output_is_not_input(out, a.input);
     if (!metric_path.empty()) check_output_is_not_input(out, metric_path);
   }
-  if (in.dim == 3 && in.n_tetrahedra() > 0)  // tetrahedra: the 3D engine (cmd_adapt_3d.cpp)
-    return run_adapt_volume(in, std::move(metric), metric_path.empty() ? "--hmax" : metric_path, a.opt,
-                            {a.input, a.output, a.vtu, a.svg, a.json, a.verbose}, t_read, total);
-  if (in.dim != 2 || in.n_tetrahedra() > 0)
-    throw InputError(a.input, 0, "not a planar triangle mesh nor a tetrahedral mesh");
-
-  AdaptMeshResult res = adapt_planar(in, std::move(metric), metric_path.empty() ? "--hmax" : metric_path, a.opt);
+  if (!a.svg.empty() && in.dim != 2) throw InputError("--svg", 0, "pictures are planar: use --vtu for a tetrahedral mesh");
+  AdaptToMetricResult res = adapt_to_metric(in, std::move(metric), metric_path.empty() ? "--hmax" : metric_path, a.opt);
 
   sw.restart();
-  OutputBatch batch;
-  write_mesh(batch.add(a.output), res.mesh);
-  if (!sol.empty()) write_medit_sol(batch.add(sol), 2, {metric_field(res.metric, 2)});
-  if (!a.vtu.empty()) write_vtu(batch.add(a.vtu), res.mesh, {tensor_array("metric", res.metric, 2)},
-                                {{"quality", 1, triangle_qualities(res.mesh, res.metric)}});
-  if (!a.svg.empty()) write_svg(batch.add(a.svg), res.mesh, triangle_qualities(res.mesh, res.metric), {});
-  batch.commit();
+  write_adapt_outputs(a, res.mesh, res.metric);
   res.times.add("write", sw.seconds());
   PhaseTimes times;
   times.add("read", t_read);

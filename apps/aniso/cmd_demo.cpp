@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "adapt/adapt_mesh.hpp"
+#include "adapt/adapt_to_metric.hpp"
 #include "cli.hpp"
 #include "io/mesh_io.hpp"
 #include "io/svg.hpp"
@@ -42,9 +42,9 @@ Sym2 circle_layer_metric(double x, double y) {
 
 int run_demo(const DemoArgs& a) {
   Mesh mesh = square_grid(20, 20);
-  AdaptMeshOptions opt;
+  AdaptToMetricOptions opt;
   opt.log.verbosity = a.verbose;
-  AdaptMeshResult res;
+  AdaptToMetricResult res;
   PhaseTimes times;
   Stopwatch total;
   std::printf("aniso demo: unit square, circular boundary layer (size 0.002 across, 0.04 along)\n");
@@ -53,7 +53,7 @@ int run_demo(const DemoArgs& a) {
     for (Index v = 0; v < mesh.n_vertices(); ++v)
       circle_layer_metric(mesh.point(v)[0], mesh.point(v)[1]).store(&metric[3 * static_cast<size_t>(v)]);
     Stopwatch sw;
-    res = adapt_planar(mesh, metric, "demo metric", opt);
+    res = adapt_to_metric<2>(mesh, metric, "demo metric", opt);
     for (auto& p : res.times.phases()) times.add(p.first, p.second);
     std::printf("cycle %d: %7d triangles, %.2f%% of edges in [0.71, 1.41], quality worst %.3f mean %.3f, %.3f s\n", c,
                 res.after.elements, 100 * res.after.in_band, res.after.quality_min, res.after.quality_mean,
@@ -62,7 +62,7 @@ int run_demo(const DemoArgs& a) {
   }
   std::filesystem::create_directories(a.outdir);
   const std::string stem = (std::filesystem::path(a.outdir) / "demo").string();
-  const std::vector<double> q = triangle_qualities(res.mesh, res.metric);
+  const std::vector<double> q = cell_qualities(res.mesh, res.metric);
   OutputBatch batch;
   write_mesh(batch.add(stem + ".mesh"), res.mesh);
   write_medit_sol(batch.add(stem + ".sol"), 2, {metric_field(res.metric, 2)});

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <vector>
 
-#include "adapt/adapt_mesh.hpp"
+#include "adapt/adapt_to_metric.hpp"
 #include "cli.hpp"
 #include "io/mesh_io.hpp"
 #include "io/svg.hpp"
@@ -35,7 +35,7 @@ int run_render(const RenderArgs& a) {
   const bool have_metric = !a.metric.empty() || !default_metric_path(a.input).empty();
   if (have_metric) {
     try {
-      quality = triangle_qualities(mesh, load_metric(mesh, a.input, a.metric, 0, log, nullptr));
+      quality = cell_qualities(mesh, load_metric(mesh, a.input, a.metric, 0, log, nullptr));
     } catch (const InputError& e) {
       // A .sol found next to the mesh need not be a metric (`aniso solve` writes the solution
       // u as solution.sol): draw without colours then. A metric given with --metric must load.

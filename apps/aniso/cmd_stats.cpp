@@ -1,8 +1,7 @@
 // aniso stats: the adaptation summary for an existing mesh and metric.
 #include <cstdio>
 
-#include "adapt/adapt_mesh.hpp"
-#include "adapt_3d_cli.hpp"
+#include "adapt/adapt_to_metric.hpp"
 #include "cli.hpp"
 #include "core/error.hpp"
 #include "report.hpp"
@@ -22,13 +21,9 @@ int run_stats(const StatsArgs& a) {
   log.verbosity = a.verbose;
   const Mesh mesh = load_mesh(a.input, log);
   const std::vector<double> metric = load_metric(mesh, a.input, a.metric, a.h, log, nullptr);
-  if (mesh.dim == 3 && mesh.n_tetrahedra() > 0) {  // tetrahedra (cmd_adapt_3d.cpp)
-    std::printf("%s", stats_volume(mesh, metric, a.input, a.json).c_str());
-    return kDone;
-  }
-  if (mesh.dim != 2)
+  if (mesh.dim != 2 && !(mesh.dim == 3 && mesh.n_tetrahedra() > 0))
     throw InputError(a.input, 0, "stats need a planar triangle mesh or a tetrahedral mesh");
-  const MeshSummary s = summarize_planar(mesh, metric);
+  const MeshSummary s = summarize_with_metric(mesh, metric);
   if (a.json)
     std::printf("%s\n", s.json().c_str());
   else

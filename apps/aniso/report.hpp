@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "adapt/adapt_mesh.hpp"
+#include "adapt/adapt_to_metric.hpp"
 
 namespace aniso::cli {
 
@@ -20,7 +20,7 @@ struct AdaptRun {
   const std::string& unmet;
 };
 
-/// The report of an AdaptMeshResult or an AdaptVolumeResult.
+/// The report of an AdaptToMetricResult.
 template <class Result>
 AdaptRun adapt_run(const Result& r) {
   const auto& e = r.engine;

@@ -3,9 +3,11 @@
 /// length model, as histograms, and the share of edges in [1/√2, √2].
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <string>
+#include <vector>
 
-#include "adapt/tri_mesh.hpp"
+#include "adapt/simplex_mesh.hpp"
 #include "core/types.hpp"
 
 namespace aniso {
@@ -78,21 +80,33 @@ class SummaryBuilder {
   long band_ = 0;
 };
 
-/// Summary of a planar mesh under a 2D length model (anything with point/length/quality).
-template <class Model>
-MeshSummary summarize(const TriMesh& m, const Model& model) {
-  SummaryBuilder b(m.n_vertices(), m.n_triangles());
+/// Summary of a mesh under a length model (anything with point/length/quality); every edge
+/// counted once.
+template <int D, int A, class Model>
+MeshSummary summarize(const SimplexMesh<D, A>& m, const Model& model) {
+  SummaryBuilder b(m.n_vertices(), m.n_cells());
   auto pt = [&](Index v) { return model.point(v, m.point(v)); };
-  for (Index t = 0; t < m.triangle_capacity(); ++t) {
-    if (!m.alive_triangle(t)) continue;
-    const Index* v = &m.tv[3 * t];
-    b.add_quality(model.quality(pt(v[0]), pt(v[1]), pt(v[2])));
-    for (int i = 0; i < 3; ++i) {
-      const Index slot = 3 * t + i;
-      if (m.tn[slot] != kNone && m.tn[slot] < slot) continue;  // each edge once
-      b.add_length(model.length(pt(v[(i + 1) % 3]), pt(v[(i + 2) % 3])));
+  std::vector<std::uint64_t> keys;
+  keys.reserve(Simplex<D>::kEdges * static_cast<size_t>(m.n_cells()));
+  for (Index c = 0; c < m.cell_capacity(); ++c) {
+    if (!m.alive_cell(c)) continue;
+    const Index* v = m.cell(c);
+    typename Model::Point p[D + 1];
+    const typename Model::Point* pp[D + 1];
+    for (int i = 0; i <= D; ++i) {
+      p[i] = pt(v[i]);
+      pp[i] = &p[i];
+    }
+    b.add_quality(model.quality(pp));
+    for (const auto& e : Simplex<D>::kEdge) {
+      const Index lo = std::min(v[e[0]], v[e[1]]), hi = std::max(v[e[0]], v[e[1]]);
+      keys.push_back(static_cast<std::uint64_t>(static_cast<std::uint32_t>(lo)) << 32 | static_cast<std::uint32_t>(hi));
     }
   }
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  for (std::uint64_t k : keys)
+    b.add_length(model.length(pt(static_cast<Index>(k >> 32)), pt(static_cast<Index>(k & 0xffffffffu))));
   return b.finish();
 }
 

@@ -4,13 +4,18 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 
 #include "core/predicates.hpp"
 
 namespace aniso {
 
 TriangleLocator::TriangleLocator(const std::vector<double>& xyz, const std::vector<Index>& triangles)
-    : xyz_(xyz), tri_(triangles), adj_(build_adjacency(triangles, 3, static_cast<Index>(xyz.size() / 2))) {
+    : TriangleLocator(xyz, triangles, build_adjacency(triangles, 3, static_cast<Index>(xyz.size() / 2))) {}
+
+TriangleLocator::TriangleLocator(const std::vector<double>& xyz, const std::vector<Index>& triangles,
+                                 CellAdjacency adjacency)
+    : xyz_(xyz), tri_(triangles), adj_(std::move(adjacency)) {
   const Index nt = static_cast<Index>(tri_.size() / 3);
   double hi[2] = {-std::numeric_limits<double>::max(), -std::numeric_limits<double>::max()};
   lo_[0] = lo_[1] = std::numeric_limits<double>::max();

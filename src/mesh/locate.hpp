@@ -26,6 +26,8 @@ class TriangleLocator {
  public:
   /// Copies nothing: `xyz` (stride 2) and `triangles` (stride 3) must outlive the locator.
   TriangleLocator(const std::vector<double>& xyz, const std::vector<Index>& triangles);
+  /// The same with the adjacency of `triangles` already built (build_adjacency).
+  TriangleLocator(const std::vector<double>& xyz, const std::vector<Index>& triangles, CellAdjacency adjacency);
 
   /// Locates p starting from `hint` (any valid triangle index, or kNone).
   Location locate(const double* p, Index hint) const;

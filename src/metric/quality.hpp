@@ -60,4 +60,51 @@ inline double metric_quality_surface_triangle(const double* a, const double* b, 
   return 4.0 * std::sqrt(3.0) * area_m / sum_l2;
 }
 
+/// Signed quality of the simplex with vertices x[0..D] (D coordinates each) in metric m, with
+/// sqrt_det = √det m: the triangle or tetrahedron formula above.
+template <int D>
+inline double metric_quality(const double* const* x, const Sym<D>& m, double sqrt_det) {
+  if constexpr (D == 2) return metric_quality_triangle(x[0], x[1], x[2], m, sqrt_det);
+  else return metric_quality_tetrahedron(x[0], x[1], x[2], x[3], m, sqrt_det);
+}
+
+/// The mean ratio of a simplex of dimension D from its measure (area, volume) and the sum of
+/// its squared edge lengths, in any space: 4√3 A / Σl² (triangle), 12 (3V)^(2/3) / Σl²
+/// (tetrahedron); 1 for the regular simplex.
+template <int D>
+inline double mean_ratio(double measure, double sum_l2) {
+  if (!(sum_l2 > 0)) return 0.0;
+  if constexpr (D == 2) return 4.0 * std::sqrt(3.0) * measure / sum_l2;
+  else {
+    const double r = std::cbrt(3.0 * measure);
+    return 12.0 * r * r / sum_l2;
+  }
+}
+
+/// The apex p of the regular simplex over the facet x[0..D−1] in the metric m, on the side
+/// that makes (x[0], …, x[D−1], p) positively oriented.
+///   2D: a 90° turn in the metric is √det m · m⁻¹ J (J the 90° rotation), so
+///       p = (a + b)/2 + (√3/2) √det m · m⁻¹ J (b − a);
+///   3D: the metric's unit normal of abc is m⁻¹n / √(nᵀm⁻¹n), n = (b−a)×(c−a), so
+///       p = g + h m⁻¹n / √(nᵀm⁻¹n), g the centroid, h = √(2/3) × the mean metric side.
+inline Vec2 regular_apex(const Sym2& m, const Vec2* x) {
+  const double d = m.m[0] * m.m[2] - m.m[1] * m.m[1];
+  const Vec2 e = x[1] - x[0];
+  const Vec2 je{{-e[1], e[0]}};
+  const Vec2 inv{{(m.m[2] * je[0] - m.m[1] * je[1]) / d, (-m.m[1] * je[0] + m.m[0] * je[1]) / d}};
+  return 0.5 * (x[0] + x[1]) + (0.5 * std::sqrt(3.0) * std::sqrt(d)) * inv;
+}
+inline Vec3 regular_apex(const Sym3& m, const Vec3* x) {
+  const Vec3 ab = x[1] - x[0], ac = x[2] - x[0], bc = x[2] - x[1];
+  const Vec3 n = cross(ab, ac);
+  const Sym3 inv = sym_inverse(m);
+  Vec3 mn;
+  for (int i = 0; i < 3; ++i) mn[i] = inv(i, 0) * n[0] + inv(i, 1) * n[1] + inv(i, 2) * n[2];
+  const double nn = dot(n, mn);
+  const Vec3 g = (1.0 / 3.0) * (x[0] + x[1] + x[2]);
+  if (!(nn > 0)) return g;
+  const double side = (std::sqrt(quad_form(m, ab)) + std::sqrt(quad_form(m, ac)) + std::sqrt(quad_form(m, bc))) / 3.0;
+  return g + (std::sqrt(2.0 / 3.0) * side / std::sqrt(nn)) * mn;
+}
+
 }  // namespace aniso

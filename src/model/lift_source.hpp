@@ -14,12 +14,14 @@
 
 namespace aniso {
 
-struct LiftSample {
+template <int D>
+struct LiftSampleT {
   double f = 0;
-  Vec2 grad;
-  Sym2 hess;
+  Vec<D> grad;
+  Sym<D> hess;
   Index hint = kNone;  ///< for the next query near this point; for a P1 source, the cell holding it
 };
+using LiftSample = LiftSampleT<2>;
 
 /// A corner of a cell of a piecewise-linear lift: position, f and ∇f there.
 struct LiftedCorner {
@@ -28,17 +30,24 @@ struct LiftedCorner {
   Vec2 g;
 };
 
-class LiftSource2 {
+/// The source of f, ∇f and H in dimension D (the embedding model's field).
+template <int D>
+class LiftSource {
  public:
-  virtual ~LiftSource2() = default;
-  virtual LiftSample eval(const Vec2& p, Index hint) const = 0;
+  virtual ~LiftSource() = default;
+  virtual LiftSampleT<D> eval(const Vec<D>& p, Index hint) const = 0;
+  /// A length below which the lift is linear near the sample with this hint (0: no such
+  /// length, the source is smooth everywhere). Sampling a lifted edge finer is wasted work.
+  virtual double linear_size(Index /*hint*/) const { return 0.0; }
+};
+
+/// The planar sources, with the piecewise-linear structure the lifted area uses.
+class LiftSource2 : public LiftSource<2> {
+ public:
   /// Cells over which f and ∇f are linear, so that the lifted surface is the union of the
   /// lifted triangles of their corners (a P1 field); 0 for a smooth source.
   virtual Index n_linear_cells() const { return 0; }
   virtual void linear_cell(Index /*cell*/, LiftedCorner* /*corners*/) const {}
-  /// A length below which the lift is linear near the sample with this hint (0: no such
-  /// length, the source is smooth everywhere). Sampling a lifted edge finer is wasted work.
-  virtual double linear_size(Index /*hint*/) const { return 0.0; }
 };
 
 /// f given by an expression in x, y: value, gradient and Hessian exact to round-off.

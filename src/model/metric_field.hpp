@@ -1,33 +1,42 @@
 #pragma once
 /// A metric field the engine can sample anywhere: the input metric interpolated on the input
-/// mesh (BackgroundMetric2), or an analytic field (tests, benchmarks).
+/// mesh (BackgroundMetric), or an analytic field (tests, benchmarks).
 #include <functional>
+#include <utility>
 
 #include "core/types.hpp"
 #include "core/vec.hpp"
+#include "metric/log_euclidean.hpp"
 
 namespace aniso {
 
-struct MetricSample2 {
-  Sym2 m;
-  Index hint = kNone;  ///< where the field found the point (a background triangle), for the next query
+template <int D>
+struct MetricSample {
+  Sym<D> m;            ///< the metric (1/length²)
+  Sym<D> log;          ///< its matrix logarithm (the model's quality averages these)
+  Index hint = kNone;  ///< where the field found the point (a background cell), for the next query
 };
 
-class MetricField2 {
+template <int D>
+class MetricField {
  public:
-  virtual ~MetricField2() = default;
+  virtual ~MetricField() = default;
   /// The metric at p; `hint` is a previous sample's hint near p, or kNone.
-  virtual MetricSample2 eval(const Vec2& p, Index hint) const = 0;
+  virtual MetricSample<D> eval(const Vec<D>& p, Index hint) const = 0;
 };
 
 /// A field given by a function of the position (no hint needed).
-class AnalyticMetric2 final : public MetricField2 {
+template <int D>
+class AnalyticMetric final : public MetricField<D> {
  public:
-  explicit AnalyticMetric2(std::function<Sym2(const Vec2&)> f) : f_(std::move(f)) {}
-  MetricSample2 eval(const Vec2& p, Index) const override { return {f_(p), kNone}; }
+  explicit AnalyticMetric(std::function<Sym<D>(const Vec<D>&)> f) : f_(std::move(f)) {}
+  MetricSample<D> eval(const Vec<D>& p, Index) const override {
+    const Sym<D> m = f_(p);
+    return {m, metric_log(m), kNone};
+  }
 
  private:
-  std::function<Sym2(const Vec2&)> f_;
+  std::function<Sym<D>(const Vec<D>&)> f_;
 };
 
 }  // namespace aniso

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "core/error.hpp"
 #include "core/timer.hpp"
+#include "pipeline/count_feedback.hpp"
 
 namespace aniso {
 
@@ -17,8 +19,8 @@ void check_options(const FunctionAdaptOptions& o) {
 }
 
 /// The engine options: the caller's, with the metric's bounds and gradation.
-AdaptMeshOptions engine_options(const FunctionAdaptOptions& o) {
-  AdaptMeshOptions a = o.adapt;
+AdaptToMetricOptions engine_options(const FunctionAdaptOptions& o) {
+  AdaptToMetricOptions a = o.adapt;
   a.hmin = o.metric.clip.hmin;
   a.hmax = o.metric.clip.hmax;
   a.max_aspect = o.metric.clip.max_aspect;
@@ -44,12 +46,12 @@ FunctionAdaptResult adapt_to_function(const Mesh& mesh, const PlanarFunction& f,
   check_options(o);
   if (o.hessian.source == HessianSource::kExact && exact == nullptr)
     throw InputError("--hessian", 0, "the exact Hessian needs the function as an expression");
-  const AdaptMeshOptions engine = engine_options(o);
+  const AdaptToMetricOptions engine = engine_options(o);
   const double target = o.metric.target_elements;
   FunctionAdaptResult res;
   Mesh current = mesh;
-  double engine_ratio = 1.0;  // the correction applied: elements made per element asked for
-  double last_ratio = 0.0;    // the ratio the previous cycle measured (0: none yet)
+  // the engine's ratio of elements made to the metric's estimate, corrected once it repeats
+  CountFeedback counts(target, {1.0, 0.5, 2.0, std::numeric_limits<double>::infinity(), true});
   for (int cycle = 1; cycle <= o.cycles; ++cycle) {
     Stopwatch sw;
     CycleStats s;
@@ -57,11 +59,11 @@ FunctionAdaptResult adapt_to_function(const Mesh& mesh, const PlanarFunction& f,
     const FunctionHessian fh = function_hessians(current, f, exact, o.hessian);
     s.flagged = fh.n_flagged;
     HessianMetricOptions mo = o.metric;
-    if (target > 0) mo.target_elements = o.count_feedback ? target / engine_ratio : target;
+    if (target > 0) mo.target_elements = counts.request();
     s.requested_elements = mo.target_elements;
     const HessianMetricResult hm = hessian_metric_field(current, fh.hessians, mo);
     s.metric_elements = hm.expected_elements;
-    res.last = adapt_planar(current, hm.metric, "the metric of " + f.description, engine);
+    res.last = adapt_to_metric<2>(current, hm.metric, "the metric of " + f.description, engine);
     current = std::move(res.last.mesh);
     res.metric = std::move(res.last.metric);
     s.elements = res.last.after.elements;
@@ -69,14 +71,7 @@ FunctionAdaptResult adapt_to_function(const Mesh& mesh, const PlanarFunction& f,
     s.in_band = res.last.after.in_band;
     s.q_min = res.last.after.quality_min;
     s.q_mean = res.last.after.quality_mean;
-    // The ratio is only trusted once it repeats: while the mesh is still far from the function's
-    // metric (early cycles, or a layer resolved further each cycle) the engine leaves extra
-    // elements behind, and correcting for that transient undershoots the stationary count.
-    if (hm.expected_elements > 0 && s.elements > 0) {
-      const double ratio = s.elements / hm.expected_elements;
-      engine_ratio = last_ratio > 0 && std::fabs(ratio / last_ratio - 1.0) < 0.05 ? std::clamp(ratio, 0.5, 2.0) : 1.0;
-      last_ratio = ratio;
-    }
+    if (o.count_feedback) counts.observe(hm.expected_elements, s.elements);
     const InterpolationError err = interpolation_error(current, f, o.cycle_error);
     s.error_max = err.max;
     s.error_l2 = err.l2;

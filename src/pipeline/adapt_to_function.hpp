@@ -8,7 +8,7 @@
 ///      element samples show an error the vertex Hessians do not explain (coarse-start features);
 ///   2. the Hessian metric (hessian_metric.hpp): bounded L^p optimum (or max norm) scaled to the
 ///      requested count after aspect limit and gradation;
-///   3. adapt_planar (the engine) to that metric, on the current mesh;
+///   3. adapt_to_metric (the engine) to that metric, on the current mesh;
 ///   4. stats of the new mesh: elements, vertices, edges in band, quality, the interpolation error
 ///      sampled on it (interpolation_error.hpp, a light rule), seconds.
 /// Count feedback: the engine makes 1.0–1.15 elements per element of the metric's estimate
@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "adapt/adapt_mesh.hpp"
+#include "adapt/adapt_to_metric.hpp"
 #include "expr/expr.hpp"
 #include "mesh/mesh.hpp"
 #include "metric/hessian_metric.hpp"
@@ -61,7 +61,7 @@ struct FunctionAdaptOptions {
     return m;
   }();
   /// Engine options; its hmin, hmax, max_aspect and hgrad are overwritten from `metric`.
-  AdaptMeshOptions adapt;
+  AdaptToMetricOptions adapt;
   FunctionHessianOptions hessian;
   int cycles = 5;                 ///< ≥ 1
   bool count_feedback = true;     ///< ask for N / r (see above)
@@ -76,14 +76,14 @@ struct FunctionAdaptResult {
   Mesh mesh;                        ///< the last mesh
   std::vector<double> metric;       ///< the last metric at its vertices (stride 3)
   std::vector<CycleStats> cycles;
-  AdaptMeshResult last;             ///< the last engine run (summaries, times); its mesh moved out
+  AdaptToMetricResult last;             ///< the last engine run (summaries, times); its mesh moved out
   /// Empty when the last cycle met its targets (count within 15% of N, engine converged).
   std::string unmet;
 };
 
 /// Runs the loop on a planar triangle mesh for the function `f` (value from `f`; `exact` is the
 /// expression, needed for HessianSource::kExact and may be null otherwise). Throws InputError for
-/// bad options or input (see hessian_metric_field, adapt_planar).
+/// bad options or input (see hessian_metric_field, adapt_to_metric).
 FunctionAdaptResult adapt_to_function(const Mesh& mesh, const PlanarFunction& f, const Expression* exact,
                                       const FunctionAdaptOptions& options);
 

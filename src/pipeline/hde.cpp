@@ -4,11 +4,13 @@
 #include <cmath>
 #include <cstdio>
 
-#include "adapt/tri_mesh.hpp"
+#include "adapt/run.hpp"
 #include "core/error.hpp"
 #include "fem/norms.hpp"
 #include "mesh/check.hpp"
 #include "mesh/measure.hpp"
+#include "pipeline/count_feedback.hpp"
+#include "model/lift_metric.hpp"
 
 namespace aniso {
 
@@ -30,11 +32,9 @@ double triangle_anisotropy(const double* a, const double* b, const double* c) {
 
 namespace {
 
-Sym2 lift_part(const LiftSample& s, double s_f, double s_g);
-
 /// √det G of the lift with scales (s_f, s_g) at one sample.
 double area_density(const LiftSample& s, double s_f, double s_g) {
-  const Sym2 p = lift_part(s, s_f, s_g);
+  const Sym2 p = lift_metric_part(s.grad, s.hess, s_f, s_g);
   // det(I + P) = 1 + tr P + det P
   return std::sqrt(std::max(0.0, 1 + p.m[0] + p.m[2] + p.m[0] * p.m[2] - p.m[1] * p.m[1]));
 }
@@ -116,16 +116,6 @@ void for_each_lift_sample(const Mesh& mesh, const LiftSource2& source, double s_
                Vec2::load(mesh.point(mesh.triangles[3 * t + 2])));
 }
 
-/// P = s_f² ∇f∇fᵀ + s_g² H² at one sample, so that the induced metric is G = I + P.
-Sym2 lift_part(const LiftSample& s, double s_f, double s_g) {
-  const Sym2& h = s.hess;
-  Sym2 p;
-  p.m[0] = s_f * s_f * s.grad[0] * s.grad[0] + s_g * s_g * (h.m[0] * h.m[0] + h.m[1] * h.m[1]);
-  p.m[1] = s_f * s_f * s.grad[0] * s.grad[1] + s_g * s_g * h.m[1] * (h.m[0] + h.m[2]);
-  p.m[2] = s_f * s_f * s.grad[1] * s.grad[1] + s_g * s_g * (h.m[1] * h.m[1] + h.m[2] * h.m[2]);
-  return p;
-}
-
 /// The lifted area as a function of s0: planar area + Σ w (√(1 + tr s0² + dt s0⁴) − 1).
 struct AreaTerms {
   std::vector<double> w, tr, dt;
@@ -191,7 +181,7 @@ double solve_area_ratio(const Mesh& mesh, const LiftSource2& source, double D, d
     // s_ref < 0: no refinement (scales 0 make every density 1)
     const double rf = s_ref > 0 ? s_ref * D / R : 0, rg = s_ref > 0 ? s_ref * D * D / R : 0;
     for_each_lift_sample(mesh, source, rf, rg, [&](double wt, const LiftSample& s) {
-      const Sym2 p = lift_part(s, D / R, D * D / R);
+      const Sym2 p = lift_metric_part(s.grad, s.hess, D / R, D * D / R);
       terms.add(wt, p.m[0] + p.m[2], p.m[0] * p.m[2] - p.m[1] * p.m[1]);
     });
   }
@@ -312,7 +302,10 @@ HdeResult adapt_hde(const Mesh& start, const LiftSource2& source, const HdeOptio
   HdeResult res;
   Mesh mesh = start;
   EmbeddingScales sc;
-  double count_factor = 1;
+  // Count feedback: a unit mesh's triangles are on average smaller than equilateral ones of side
+  // L (edges anywhere in [0.71, 1.41] are accepted, and a start's edges already in the band are
+  // kept), so the next cycle asks for fewer; counts go as 1/L², and L moves by at most 25% a cycle.
+  CountFeedback counts(opt.target, {1.0, 0.0, std::numeric_limits<double>::infinity(), 1.5625, false});
   const bool area_rule = opt.scale == 0 && opt.area_ratio > 0;  // s0 from the area ratio (hde_scales)
   for (int c = 0; c < opt.cycles; ++c) {
     Stopwatch sw;
@@ -325,22 +318,18 @@ HdeResult adapt_hde(const Mesh& start, const LiftSource2& source, const HdeOptio
     cy.lifted_area = area_rule && sc.s_f > 0 ? opt.area_ratio * planar_area(mesh)
                                              : lifted_area(mesh, source, sc.s_f, sc.s_g);
     sc.length = opt.length > 0 ? opt.length
-                               : count_factor * std::sqrt(4.0 * cy.lifted_area / (std::sqrt(3.0) * opt.target));
+                               : std::sqrt(4.0 * cy.lifted_area / (std::sqrt(3.0) * counts.request()));
     sc.min_size = opt.hmin;
-    EmbeddingModel2 model(source, sc);
-    TriMesh tm = TriMesh::from_mesh(mesh);
-    EmbeddedPoint2 previous;  // its hint starts the next vertex's point location
-    for (Index v = 0; v < tm.vertex_capacity(); ++v)
-      if (tm.alive_vertex(v)) {
-        previous = model.make(tm.point(v), previous);
-        model.store(v, previous);
-      }
-    const AdaptOptions2 ao =
-        driver_options(BoundaryOptions{opt.angle_deg, opt.detect_angles, opt.hausd}, opt.log, opt.check_each_phase);
-    const AdaptResult2 r = adapt_2d(tm, model, ao);
-    for (const auto& p : r.times.phases()) res.times.add(p.first, p.second);
-    res.after = summarize(tm, model);
-    mesh = tm.to_mesh();
+    EmbeddingModel<2> model(source, sc);
+    PlanarMesh work = PlanarMesh::from_mesh(mesh);
+    EmbeddedPoint<2> previous;  // its hint starts the next vertex's point location
+    EngineRun r = run_engine(
+        work, model, [&](Index, const Vec2& x) { return previous = model.make(x, previous); },
+        driver_options<2>(BoundaryOptions{opt.angle_deg, opt.detect_angles, opt.hausd}, opt.log, opt.check_each_phase),
+        false);
+    for (const auto& p : r.engine.times.phases()) res.times.add(p.first, p.second);
+    res.after = r.after;
+    mesh = std::move(r.mesh);
     cy.length = sc.length;
     cy.elements = mesh.n_triangles();
     cy.vertices = mesh.n_vertices();
@@ -349,11 +338,7 @@ HdeResult adapt_hde(const Mesh& start, const LiftSource2& source, const HdeOptio
     cy.quality_mean = res.after.quality_mean;
     cy.seconds = sw.seconds();
     res.cycles.push_back(cy);
-    // Count feedback: a unit mesh's triangles are on average smaller than equilateral ones of
-    // side L (edges anywhere in [0.71, 1.41] are accepted, and a start's edges already in the
-    // band are kept), so the next cycle lengthens L by √(obtained / asked); counts go as 1/L².
-    if (opt.length == 0 && cy.elements > 0)
-      count_factor *= std::clamp(std::sqrt(static_cast<double>(cy.elements) / opt.target), 0.8, 1.25);
+    if (opt.length == 0) counts.observe(counts.request(), cy.elements);
     if (opt.log.verbosity >= 1) {
       char line[200];
       std::snprintf(line, sizeof line,
@@ -364,7 +349,8 @@ HdeResult adapt_hde(const Mesh& start, const LiftSource2& source, const HdeOptio
       opt.log.info(1, line);
     }
     if (c + 1 == opt.cycles) {
-      if (!r.converged) res.unmet = "the operators did not settle within " + std::to_string(r.passes) + " passes";
+      if (!r.engine.converged)
+        res.unmet = "the operators did not settle within " + std::to_string(r.engine.passes) + " passes";
       else if (res.after.in_band < 0.95) res.unmet = "fewer than 95% of the edges have an R5 length in [0.71, 1.41]";
     }
   }

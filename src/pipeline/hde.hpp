@@ -20,12 +20,12 @@
 #include <string>
 #include <vector>
 
-#include "adapt/adapt_2d.hpp"
+#include "adapt/adapt.hpp"
 #include "adapt/summary.hpp"
 #include "core/log.hpp"
 #include "core/timer.hpp"
 #include "mesh/mesh.hpp"
-#include "model/embedding_model_2d.hpp"
+#include "model/embedding_model.hpp"
 #include "model/lift_source.hpp"
 
 namespace aniso {

@@ -6,7 +6,7 @@
 #include <limits>
 #include <optional>
 
-#include "adapt/adapt_mesh.hpp"
+#include "adapt/adapt_to_metric.hpp"
 #include "core/error.hpp"
 #include "core/timer.hpp"
 #include "expr/expr.hpp"
@@ -17,6 +17,7 @@
 #include "metric/hessian_metric.hpp"
 #include "metric/recovery.hpp"
 #include "model/lift_source.hpp"
+#include "pipeline/count_feedback.hpp"
 #include "pipeline/hde.hpp"
 
 namespace aniso {
@@ -55,12 +56,12 @@ Mesh next_by_metric(const Mesh& mesh, const RecoveredDerivatives& d, const LoopS
   const HessianMetricResult hm = hessian_metric_field(mesh, d.hessian, mo);
   cy.metric_s = sw.seconds();
   sw.restart();
-  AdaptMeshOptions ao;
+  AdaptToMetricOptions ao;
   ao.hgrad = -1;  // the metric is graded already, as the a priori loop does
   ao.hmin = loop.hmin;
   if (loop.hmax > 0) ao.hmax = loop.hmax;
   ao.log.verbosity = 0;
-  AdaptMeshResult r = adapt_planar(mesh, hm.metric, "recovered Hessian metric", ao);
+  AdaptToMetricResult r = adapt_to_metric<2>(mesh, hm.metric, "recovered Hessian metric", ao);
   cy.adapt_s = sw.seconds();
   return std::move(r.mesh);
 }
@@ -133,7 +134,13 @@ SolveLoopResult solve_adapt_loop(const ProblemFile& pf, const std::function<void
   if (pf.exact) exact = Expression::parse(*pf.exact);
   Mesh mesh = pf.mesh, last_good;
   std::vector<double> previous;  // the last cycle's u, transferred onto `mesh`
-  double requested = pf.loop.target;
+  // Count feedback: ask for target × (asked / obtained) next time, within [0.6, 1.6] × target.
+  // HDE takes half that step: its own cycles already correct the count for each lift, and the
+  // full step corrected it twice, so counts swung from cycle to cycle (convection–diffusion at
+  // target 1500: 1.87x at the end, up to 1.87x on the way; with the half step 1.01x, 1.27x;
+  // docs/hde.md).
+  CountFeedback counts(pf.loop.target,
+                       {pf.loop.method == AdaptMethod::kHde ? 0.5 : 1.0, 0.6, 1.6, std::numeric_limits<double>::infinity(), false});
   for (int c = 1; c <= pf.loop.cycles + 1; ++c) {
     SolveCycle cy;
     cy.cycle = c;
@@ -153,7 +160,7 @@ SolveLoopResult solve_adapt_loop(const ProblemFile& pf, const std::function<void
     cy.solve_s = sw.seconds();
     cy.elements = mesh.n_triangles();
     cy.vertices = mesh.n_vertices();
-    cy.requested = requested;
+    cy.requested = counts.request();
     cy.change = previous.empty() ? kNaN : l2_difference(mesh, sol.u, previous);
     cy.error = exact ? p1_error(mesh, sol.u, *exact).l2_squared : kNaN;
     cy.sigma_max = stretching_stats(mesh).max;
@@ -165,19 +172,12 @@ SolveLoopResult solve_adapt_loop(const ProblemFile& pf, const std::function<void
     sw.restart();
     RecoveredDerivatives d = recover_derivatives(mesh, sol.u);
     cy.recover_s = sw.seconds();
-    Mesh next = pf.loop.method == AdaptMethod::kMetric ? next_by_metric(mesh, d, pf.loop, requested, cy)
-                                                       : next_by_hde(mesh, sol.u, d, pf.loop, requested, cy);
+    Mesh next = pf.loop.method == AdaptMethod::kMetric ? next_by_metric(mesh, d, pf.loop, counts.request(), cy)
+                                                       : next_by_hde(mesh, sol.u, d, pf.loop, counts.request(), cy);
     sw.restart();
     previous = transfer_p1(mesh, sol.u, 1, next);
     cy.transfer_s = sw.seconds();
-    // Count feedback: ask for target × (asked / obtained) next time. HDE takes half that step
-    // (the square root): its own cycles already correct the count for each lift, and the full
-    // step corrected it twice, so counts swung from cycle to cycle (convection–diffusion at
-    // target 1500: 1.87x at the end, up to 1.87x on the way; with the half step 1.01x, 1.27x;
-    // docs/hde.md).
-    double ratio = requested / std::max<double>(1, next.n_triangles());
-    if (pf.loop.method == AdaptMethod::kHde) ratio = std::sqrt(ratio);
-    requested = std::clamp(pf.loop.target * ratio, 0.6 * pf.loop.target, 1.6 * pf.loop.target);
+    counts.observe(counts.request(), std::max<double>(1, next.n_triangles()));
     if (on_cycle) on_cycle(cy);
     res.cycles.push_back(cy);
     last_good = std::move(mesh);

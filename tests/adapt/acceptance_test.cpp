@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "adapt/adapt_mesh.hpp"
+#include "adapt/adapt_to_metric.hpp"
 #include "analytic.hpp"
 #include "mesh/generate.hpp"
 
@@ -15,10 +15,10 @@ namespace {
 using testing::AnalyticReport;
 using testing::PlanarMetric;
 
-Mesh run_protocol(const PlanarMetric& metric, int n, int cycles, const AdaptMeshOptions& opt) {
+Mesh run_protocol(const PlanarMetric& metric, int n, int cycles, const AdaptToMetricOptions& opt) {
   Mesh mesh = square_grid(n, n);
   for (int c = 0; c < cycles; ++c) {
-    AdaptMeshResult r = adapt_planar(mesh, testing::sample_metric(mesh, metric), "analytic", opt);
+    AdaptToMetricResult r = adapt_to_metric<2>(mesh, testing::sample_metric(mesh, metric), "analytic", opt);
     EXPECT_TRUE(r.unmet.empty()) << "cycle " << c + 1 << ": " << r.unmet;
     mesh = std::move(r.mesh);
   }
@@ -40,8 +40,8 @@ void expect_boundary_on_square(const Mesh& m) {
   }
 }
 
-AdaptMeshOptions checked_options() {
-  AdaptMeshOptions opt;
+AdaptToMetricOptions checked_options() {
+  AdaptToMetricOptions opt;
   opt.check_each_phase = true;  // check_mesh after every phase of every cycle
   opt.log.verbosity = 0;
   return opt;

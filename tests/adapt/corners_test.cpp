@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "adapt/adapt_mesh.hpp"
+#include "adapt/adapt_to_metric.hpp"
 #include "mesh/check.hpp"
 #include "fixtures.hpp"
 #include "mesh/generate.hpp"
@@ -27,8 +27,8 @@ bool has_point(const Mesh& m, double x, double y) {
 }
 
 
-AdaptMeshOptions coarsening_options() {
-  AdaptMeshOptions opt;
+AdaptToMetricOptions coarsening_options() {
+  AdaptToMetricOptions opt;
   opt.hausd = 0.5;  // lax: only the corner rule can keep the corners
   opt.check_each_phase = true;
   opt.log.verbosity = 0;
@@ -37,7 +37,7 @@ AdaptMeshOptions coarsening_options() {
 
 TEST(Corners, AngleDetectionKeepsTheSquaresCorners) {
   const Mesh start = plain_square(12);
-  const AdaptMeshResult r = adapt_planar(start, testing::isotropic_metric(start, 0.45), "iso", coarsening_options());
+  const AdaptToMetricResult r = adapt_to_metric<2>(start, testing::isotropic_metric(start, 0.45), "iso", coarsening_options());
   EXPECT_LT(r.mesh.n_triangles(), start.n_triangles());
   for (double x : {0.0, 1.0})
     for (double y : {0.0, 1.0}) EXPECT_TRUE(has_point(r.mesh, x, y)) << x << "," << y;
@@ -46,9 +46,9 @@ TEST(Corners, AngleDetectionKeepsTheSquaresCorners) {
 
 TEST(Corners, WithoutAngleDetectionAnUntaggedCornerCanGo) {
   const Mesh start = plain_square(12);
-  AdaptMeshOptions opt = coarsening_options();
+  AdaptToMetricOptions opt = coarsening_options();
   opt.detect_angles = false;
-  const AdaptMeshResult r = adapt_planar(start, testing::isotropic_metric(start, 0.45), "iso", opt);
+  const AdaptToMetricResult r = adapt_to_metric<2>(start, testing::isotropic_metric(start, 0.45), "iso", opt);
   EXPECT_TRUE(check_mesh(r.mesh).ok());
   int corners = 0;
   for (double x : {0.0, 1.0})
@@ -61,9 +61,9 @@ TEST(Corners, ARefChangeIsACornerEvenWithoutAngleDetection) {
   // refs 1..4 by side, as square_grid makes them: every side change is a corner
   Mesh start = square_grid(12, 12);
   for (auto& t : start.vertex_tags) t &= static_cast<std::uint8_t>(~kTagCorner);
-  AdaptMeshOptions opt = coarsening_options();
+  AdaptToMetricOptions opt = coarsening_options();
   opt.detect_angles = false;
-  const AdaptMeshResult r = adapt_planar(start, testing::isotropic_metric(start, 0.45), "iso", opt);
+  const AdaptToMetricResult r = adapt_to_metric<2>(start, testing::isotropic_metric(start, 0.45), "iso", opt);
   for (double x : {0.0, 1.0})
     for (double y : {0.0, 1.0}) EXPECT_TRUE(has_point(r.mesh, x, y)) << x << "," << y;
   EXPECT_NEAR(aniso::planar_area(r.mesh), 1.0, 1e-12);
@@ -81,10 +81,10 @@ TEST(Required, RequiredVerticesAndEdgesAreNeverTouched) {
   const double* a = start.point(start.edges[0]);
   const double* b = start.point(start.edges[1]);
   const double ax = a[0], bx = b[0];
-  AdaptMeshOptions opt = coarsening_options();
+  AdaptToMetricOptions opt = coarsening_options();
   // both coarsening (h 0.4) and refinement (h 0.02) pass by them
   for (double h : {0.4, 0.02}) {
-    const AdaptMeshResult r = adapt_planar(start, testing::isotropic_metric(start, h), "iso", opt);
+    const AdaptToMetricResult r = adapt_to_metric<2>(start, testing::isotropic_metric(start, h), "iso", opt);
     EXPECT_TRUE(has_point(r.mesh, 0.5, 0.5)) << h;
     bool edge_kept = false;
     for (Index e = 0; e < r.mesh.n_edges(); ++e) {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "adapt/adapt_mesh.hpp"
+#include "adapt/adapt_to_metric.hpp"
 #include "mesh/check.hpp"
 #include "fixtures.hpp"
 #include "mesh/generate.hpp"
@@ -39,10 +39,10 @@ double max_radius_error(const Mesh& m) {
 
 TEST(CurvedBoundary, RefinedBoundaryPointsLieOnTheCircle) {
   const Mesh start = unit_disc(8);
-  AdaptMeshOptions opt;
+  AdaptToMetricOptions opt;
   opt.check_each_phase = true;
   opt.log.verbosity = 0;
-  const AdaptMeshResult r = adapt_planar(start, testing::isotropic_metric(start, 0.04), "isotropic", opt);
+  const AdaptToMetricResult r = adapt_to_metric<2>(start, testing::isotropic_metric(start, 0.04), "isotropic", opt);
   EXPECT_TRUE(check_mesh(r.mesh).ok());
   EXPECT_GT(r.mesh.n_edges(), 4 * start.n_edges());  // the boundary was refined
   // The Hermite reconstruction puts new points within O(h^4) of the circle: far below hausd.
@@ -57,11 +57,11 @@ TEST(CurvedBoundary, RefinedBoundaryPointsLieOnTheCircle) {
 
 TEST(CurvedBoundary, CoarseningStopsWhereTheChordWouldLeaveTheCircleByMoreThanHausd) {
   const Mesh start = unit_disc(40);
-  AdaptMeshOptions opt;
+  AdaptToMetricOptions opt;
   opt.hausd = 0.005;
   opt.check_each_phase = true;
   opt.log.verbosity = 0;
-  const AdaptMeshResult r = adapt_planar(start, testing::isotropic_metric(start, 0.5), "isotropic", opt);
+  const AdaptToMetricResult r = adapt_to_metric<2>(start, testing::isotropic_metric(start, 0.5), "isotropic", opt);
   EXPECT_TRUE(check_mesh(r.mesh).ok());
   // A chord of length c on the unit circle stands c²/8 from it: hausd 0.005 allows c ≈ 0.2,
   // so at least 2π/0.2 ≈ 31 boundary edges remain although the metric asks for edges of 0.5.

@@ -30,7 +30,10 @@ ours, ref = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
 msg = "max %.4g (meshcheck %.4g), L2 %.4g (meshcheck %.4g)" % (ours["max"], ref["interp_err_max"], ours["l2"], ref["interp_err_l2"])
 open(sys.argv[1].rsplit("/", 1)[0] + "/cmp", "w").write(msg)
 assert ours["elements"] == ref["elements"]
-assert ours["max"] >= ref["interp_err_max"] * (1 - 1e-12), msg
+# ours samples at least meshcheck's points: its max is at least theirs, up to the round-off of
+# f − Πf where |f| ~ 1 (a few ulps of 1: 1e-14 absolute; a max of 7.5e-6 found by both at the
+# same boundary point differed by 5.6e-17, 7e-12 of it)
+assert ours["max"] >= ref["interp_err_max"] - 1e-14, msg
 assert abs(ours["l2"] / ref["interp_err_l2"] - 1) < 0.15, msg
 PYEOF
 }

@@ -77,7 +77,7 @@ TEST(AdaptToFunction, ZeroHessianGivesHmaxMesh) {
   std::vector<double> uniform;
   const Mesh start = square_grid(20, 20);
   for (Index v = 0; v < start.n_vertices(); ++v) uniform.insert(uniform.end(), {100.0, 0.0, 100.0});
-  const AdaptMeshResult direct = adapt_planar(start, uniform, "uniform", o.adapt);
+  const AdaptToMetricResult direct = adapt_to_metric<2>(start, uniform, "uniform", o.adapt);
   EXPECT_NEAR(r.mesh.n_triangles(), direct.mesh.n_triangles(), 0.05 * direct.mesh.n_triangles());
   EXPECT_EQ(r.cycles.back().flagged, 0);
   for (double x : r.metric) ASSERT_TRUE(std::isfinite(x));

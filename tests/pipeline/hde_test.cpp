@@ -6,7 +6,7 @@
 #include "core/error.hpp"
 #include "mesh/check.hpp"
 #include "mesh/generate.hpp"
-#include "model/embedding_model_2d.hpp"
+#include "model/embedding_model.hpp"
 #include "pipeline/hde.hpp"
 
 namespace aniso {
@@ -46,14 +46,15 @@ TEST(EmbeddingModel, LengthsOfAPlaneAreItsInducedMetricLengths) {
   EmbeddingScales sc;
   sc.s_f = sc.s_g = 2.0;
   sc.length = 0.1;
-  const EmbeddingModel2 model(lift, sc);
+  const EmbeddingModel<2> model(lift, sc);
   const auto a = model.make(Vec2{{0.2, 0.3}}, {}), b = model.make(Vec2{{0.5, 0.7}}, {});
   const double want = std::sqrt((1 + 36) * 0.3 * 0.3 + 0.4 * 0.4) / 0.1;
   EXPECT_NEAR(model.length(a, b), want, 1e-12);
   const auto c = model.make(Vec2{{0.25, 0.9}}, {});
-  const double q = model.quality(a, b, c);
-  EXPECT_GT(q, 0);
-  EXPECT_LT(model.quality(a, c, b), 0);  // clockwise: negative
+  const EmbeddedPoint<2>* abc[3] = {&a, &b, &c};
+  const EmbeddedPoint<2>* acb[3] = {&a, &c, &b};
+  EXPECT_GT(model.quality(abc), 0);
+  EXPECT_LT(model.quality(acb), 0);  // clockwise: negative
 }
 
 TEST(EmbeddingModel, AnEdgeAcrossAHiddenLayerIsMeasuredAlongTheLift) {
@@ -62,7 +63,7 @@ TEST(EmbeddingModel, AnEdgeAcrossAHiddenLayerIsMeasuredAlongTheLift) {
   const ExpressionLift lift(Expression::parse("tanh(200*x)"));
   EmbeddingScales sc;
   sc.s_f = sc.s_g = 0.1;
-  const EmbeddingModel2 model(lift, sc);
+  const EmbeddingModel<2> model(lift, sc);
   const auto a = model.make(Vec2{{-0.3, 0.5}}, {}), b = model.make(Vec2{{0.3, 0.5}}, {});
   const double chord = std::sqrt(model.chord2(a, b));
   const double arc = model.length(a, b);

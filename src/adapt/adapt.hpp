@@ -1,0 +1,86 @@
+#pragma once
+/// The adaptation driver: named phases over the whole mesh until the edges are unit, for every
+/// instantiation of the engine (driver.hpp has the phases).
+///
+///   classify the boundary
+///   refine: split → collapse → swap → smooth, until (almost) nothing is left to split or
+///           collapse
+///   polish: swap → smooth (lengths, then quality) → length optimisation → worst elements,
+///           until nothing changes
+///   finish: compass-search optimisation of the worst elements, and the swaps it unlocks
+/// Every phase looks only at the cells changed since it last ran (stamps).
+#include <functional>
+#include <string>
+
+#include "adapt/engine.hpp"
+#include "adapt/simplex_mesh.hpp"
+#include "core/log.hpp"
+#include "core/timer.hpp"
+
+namespace aniso {
+
+/// The driver's options. Defaults that differ by dimension were tuned per dimension on the
+/// reference protocol (bench/RESULTS.md); every phase exists in both.
+template <int D>
+struct AdaptOptions {
+  EngineOptions<D> engine;
+  int max_passes = D == 2 ? 60 : 40;  ///< refine passes before giving up
+  /// Edges up to this length are split in round(L) pieces at once: repeated halving would leave
+  /// lengths L/2^k, which for L = 5 means four pieces of 1.27 where five of 1.01 fit. Longer
+  /// edges are halved first, so that no vertex collects the fan of a hundred splits of its
+  /// opposite edge. In 3D only halving (2): the n new vertices of a k-piece split are all joined
+  /// to the shell's ring, and those fans of long edges split again and again (a 10x10x10 cube
+  /// went through 5 million tetrahedra to reach 90 thousand).
+  double max_pieces_length = D == 2 ? 6.0 : 2.0;
+  /// A split round cuts only the edges longer than this fraction of its longest one (and than
+  /// split_length): the mesh is refined level by level, and the collapses and swaps of each level
+  /// see a mesh close to the next one. Splitting every long edge at once went through twice the
+  /// final element count on the UGAWG cube (2.7x the time). 0: every long edge at once.
+  double progressive_split = D == 2 ? 0.0 : 0.7;
+  /// A short edge that neither collapses nor merges is swapped away when its shell's new edges
+  /// are all in the band and the worst quality keeps this fraction of the old (and the floor).
+  /// 0: no such swap.
+  double short_swap_keep = D == 2 ? 0.0 : 0.8;
+  bool merge = D == 3;  ///< a short edge whose collapse would make a long edge is merged at its midpoint
+  int refine_swap_rounds = D == 2 ? 3 : 2;
+  double refine_swap_below = D == 2 ? 2.0 : 0.6;  ///< cells worse than this are tried for swaps (2: all)
+  /// The settle rule: the passes stop when, settle_passes times in a row, at most
+  /// settle_fraction of the elements were split or collapsed (a few edges trading places).
+  double settle_fraction = D == 2 ? 1e-4 : 5e-4;
+  int settle_passes = D == 2 ? 1 : 3;
+  /// The smallest smoothing move while refining (moves there are soon undone), then smooth_min_move.
+  double refine_min_move = D == 2 ? 0.06 : 0.02;
+
+  int polish_passes = D == 2 ? 4 : 3;
+  double polish_swap_below = D == 2 ? 2.0 : 0.6;
+  double quality_smooth_below = D == 2 ? 2.0 : 0.6;  ///< quality smoothing of the vertices of cells worse than this
+  bool length_optimization = D == 3;  ///< compass search for the ends of edges still out of the band
+  /// The polish attacks cells worse than this one by one (swaps of their edges and faces,
+  /// optimisation of their vertices, the collapse of their shortest edge). 0: off.
+  double sliver_below = D == 2 ? 0.0 : 0.45;
+  int finish_passes = D == 2 ? 3 : 0;  ///< rounds of compass search on the vertices of cells below finish_below
+  double finish_below = 0.85;
+
+  /// Called after every phase with its name (tests pass check_mesh here).
+  std::function<void(const SimplexMesh<D, D>&, const char* phase)> after_phase;
+  Log log;
+};
+
+struct AdaptResult {
+  OpCounts split, collapse, swap, smooth;
+  int passes = 0;
+  bool converged = false;  ///< no edge left to split or collapse that could be
+  PhaseTimes times;
+};
+
+/// Driver options from the user-facing ones; with `check`, check_mesh runs after every phase and
+/// a broken mesh is an internal error naming the phase.
+template <int D>
+AdaptOptions<D> driver_options(const BoundaryOptions& boundary, const Log& log, bool check);
+
+/// Adapts `mesh` to `model` in place (boundary classified first). Instantiated for
+/// MetricModel<2>, EmbeddingModel<2> and MetricModel<3>.
+template <int D, class Model>
+AdaptResult adapt(SimplexMesh<D, D>& mesh, Model& model, const AdaptOptions<D>& options);
+
+}  // namespace aniso

@@ -1,0 +1,205 @@
+#include "adapt/adapt_to_metric.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <utility>
+
+#include "adapt/run.hpp"
+#include "core/error.hpp"
+#include "mesh/adjacency_3d.hpp"
+#include "mesh/check.hpp"
+#include "mesh/edges.hpp"
+#include "metric/clip.hpp"
+#include "metric/complexity.hpp"
+#include "metric/gradation.hpp"
+#include "metric/spd.hpp"
+#include "model/metric_model.hpp"
+
+namespace aniso {
+
+namespace {
+
+/// Throws InputError (naming `what`) unless `mesh` is a valid planar triangle mesh (D = 2) or
+/// tetrahedral mesh (D = 3). Missing boundary facets and unused vertices are allowed: the
+/// engine adds the facets (ref 0) and drops the vertices.
+void check_input_mesh(const Mesh& mesh, int dim, const std::string& what) {
+  if (dim == 2 && (mesh.dim != 2 || mesh.n_triangles() == 0))
+    throw InputError(what, 0, "not a planar triangle mesh (dimension 2 with triangles)");
+  if (dim == 3 && (mesh.dim != 3 || mesh.n_tetrahedra() == 0))
+    throw InputError(what, 0, "not a tetrahedral mesh (dimension 3 with tetrahedra)");
+  MeshCheckOptions o;
+  o.require_boundary_facets = false;
+  o.allow_unused_vertices = true;
+  const MeshCheck c = check_mesh(mesh, o);
+  if (!c.ok()) throw InputError(what, 0, c.problems.front());
+}
+
+void check_metric_size(const Mesh& mesh, int dim, const std::vector<double>& metric, const std::string& source) {
+  const size_t stride = sym_size(dim);
+  if (metric.size() != stride * static_cast<size_t>(mesh.n_vertices()))
+    throw InputError(source, 0,
+                     "has " + std::to_string(metric.size() / stride) + " metrics for " +
+                         std::to_string(mesh.n_vertices()) + " vertices");
+}
+
+/// Validates the metric field and the options that shape it (hmin, hmax, aspect ratio, hausd,
+/// angle, hgrad), then clips it to the sizes and grades it, in place.
+void prepare_metric_field(const Mesh& mesh, int dim, std::vector<double>& metric, const std::string& source,
+                          const AdaptToMetricOptions& opt) {
+  check_metric_size(mesh, dim, metric, source);
+  validate_metric_field(dim, metric, source);
+  ClipOptions clip;
+  clip.hmin = opt.hmin;
+  clip.hmax = opt.hmax;
+  clip.max_aspect = opt.max_aspect;
+  check_clip_options(clip);
+  if (!(opt.hausd > 0)) throw InputError("--hausd", 0, "must be positive");
+  if (!(opt.angle_deg >= 0 && opt.angle_deg <= 180)) throw InputError("--angle", 0, "must be in [0, 180] degrees");
+  if (!(opt.split_length > 1.0)) throw InputError("--lmax", 0, "must be larger than 1");
+  clip_metric_field(dim, metric, clip);
+  if (opt.hgrad > 0) {
+    if (opt.hgrad < 1) throw InputError("--hgrad", 0, "must be at least 1 (or -1 to turn gradation off)");
+    GradationOptions g;
+    g.beta = opt.hgrad;
+    g.space = opt.hgrad_space;
+    gradate_metric_field(dim, mesh.xyz, unique_edges(mesh), metric, g);
+  }
+}
+
+/// Empty when the operators settled with at least 95% of the edges in [0.71, 1.41]; else why not.
+std::string unmet_targets(bool converged, int passes, double in_band) {
+  if (!converged) return "the operators did not settle within " + std::to_string(passes) + " passes";
+  if (in_band < 0.95) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "only %.1f%% of the edges have a metric length in [0.71, 1.41]", 100.0 * in_band);
+    return buf;
+  }
+  return "";
+}
+
+CellAdjacency cell_adjacency(const Mesh& mesh) {
+  return mesh.n_tetrahedra() > 0 ? build_tet_adjacency(mesh.tetrahedra, mesh.n_vertices())
+                                 : build_adjacency(mesh.triangles, 3, mesh.n_vertices());
+}
+
+/// A field that is never sampled: for models that only read stored vertex metrics.
+template <int D>
+class NoField final : public MetricField<D> {
+ public:
+  MetricSample<D> eval(const Vec<D>&, Index) const override {
+    ANISO_CHECK(false, "a stored-metric model was asked for a new point");
+    return {};
+  }
+};
+
+template <int D>
+MetricPoint<D> vertex_point(const Mesh& mesh, const std::vector<double>& metric, Index v) {
+  return MetricPoint<D>::with_metric(Vec<D>::load(mesh.point(v)), Sym<D>::load(&metric[sym_size(D) * static_cast<size_t>(v)]));
+}
+
+template <int D>
+MeshSummary summarize_in(const Mesh& mesh, const std::vector<double>& metric) {
+  check_input_mesh(mesh, D, "mesh");
+  check_metric_size(mesh, D, metric, "metric");
+  const NoField<D> none;
+  MetricModel<D> model(none);
+  const SimplexMesh<D, D> work = SimplexMesh<D, D>::from_mesh(mesh);
+  for (Index v = 0; v < work.vertex_capacity(); ++v) model.store(v, vertex_point<D>(mesh, metric, v));
+  return summarize(work, model);
+}
+
+template <int D>
+std::vector<double> qualities_in(const Mesh& mesh, const std::vector<double>& metric) {
+  const NoField<D> none;
+  const MetricModel<D> model(none);
+  const std::vector<Index>& cells = D == 2 ? mesh.triangles : mesh.tetrahedra;
+  std::vector<double> q(cells.size() / (D + 1));
+  for (size_t c = 0; c < q.size(); ++c) {
+    MetricPoint<D> p[D + 1];
+    const MetricPoint<D>* pp[D + 1];
+    for (int i = 0; i <= D; ++i) {
+      p[i] = vertex_point<D>(mesh, metric, cells[(D + 1) * c + i]);
+      pp[i] = &p[i];
+    }
+    q[c] = model.quality(pp);
+  }
+  return q;
+}
+
+}  // namespace
+
+template <int D>
+AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric, const std::string& metric_source,
+                                    const AdaptToMetricOptions& opt) {
+  AdaptToMetricResult res;
+  Stopwatch sw;
+  check_input_mesh(mesh, D, opt.mesh_source);
+  prepare_metric_field(mesh, D, metric, metric_source, opt);
+  res.times.add("prepare", sw.seconds());
+
+  sw.restart();
+  CellAdjacency adjacency = cell_adjacency(mesh);
+  const BackgroundMetric<D> background(mesh, metric, opt.interpolation, &adjacency);
+  SimplexMesh<D, D> work = SimplexMesh<D, D>::from_mesh(mesh, std::move(adjacency));
+  MetricModel<D> model(background);
+  // Room for the expected output (the metric's element count) with a margin, so that the arrays
+  // grow rarely during the adaptation.
+  const double expected = expected_element_count(D, metric_complexity(mesh, metric));
+  const double cap = std::min(1.6 * expected + 1.2 * work.n_cells(), 2e9);
+  const Index vertices = static_cast<Index>(cap / (D == 2 ? 2 : 5)) + mesh.n_vertices();
+  work.reserve(vertices, static_cast<Index>(cap));
+  model.reserve(vertices);
+  AdaptOptions<D> ao = driver_options<D>(BoundaryOptions{opt.angle_deg, opt.detect_angles, opt.hausd}, opt.log,
+                                         opt.check_each_phase);
+  ao.engine.split_length = opt.split_length;
+  ao.engine.collapse_length = 1.0 / opt.split_length;
+  ao.engine.collapse_max_new_length = std::min(ao.engine.collapse_max_new_length, opt.split_length);
+  res.times.add("setup", sw.seconds());
+  EngineRun run = run_engine(
+      work, model,
+      [&](Index v, const Vec<D>& x) {
+        MetricPoint<D> p = vertex_point<D>(mesh, metric, v);
+        p.x = x;
+        p.hint = background.vertex_hint(v);
+        return p;
+      },
+      ao, true);
+  for (const auto& p : run.engine.times.phases()) res.times.add(p.first, p.second);
+
+  sw.restart();
+  res.mesh = std::move(run.mesh);
+  res.before = run.before;
+  res.after = run.after;
+  res.engine = run.engine;
+  constexpr size_t kN = sym_size(D);
+  res.metric.assign(kN * static_cast<size_t>(res.mesh.n_vertices()), 0.0);
+  for (Index v = 0; v < work.vertex_capacity(); ++v)
+    if (run.old_to_new[v] != kNone) model.point(v, work.point(v)).m.store(&res.metric[kN * static_cast<size_t>(run.old_to_new[v])]);
+  res.times.add("finish", sw.seconds());
+  res.unmet = unmet_targets(res.engine.converged, res.engine.passes, res.after.in_band);
+  return res;
+}
+
+template AdaptToMetricResult adapt_to_metric<2>(const Mesh&, std::vector<double>, const std::string&,
+                                                const AdaptToMetricOptions&);
+template AdaptToMetricResult adapt_to_metric<3>(const Mesh&, std::vector<double>, const std::string&,
+                                                const AdaptToMetricOptions&);
+
+AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric, const std::string& metric_source,
+                                    const AdaptToMetricOptions& options) {
+  if (mesh.dim == 3 && mesh.n_tetrahedra() > 0) return adapt_to_metric<3>(mesh, std::move(metric), metric_source, options);
+  if (mesh.dim == 2 && mesh.n_tetrahedra() == 0) return adapt_to_metric<2>(mesh, std::move(metric), metric_source, options);
+  throw InputError(options.mesh_source, 0, "not a planar triangle mesh nor a tetrahedral mesh");
+}
+
+MeshSummary summarize_with_metric(const Mesh& mesh, const std::vector<double>& metric) {
+  if (mesh.dim == 3 && mesh.n_tetrahedra() > 0) return summarize_in<3>(mesh, metric);
+  if (mesh.dim == 2) return summarize_in<2>(mesh, metric);
+  throw InputError("mesh", 0, "not a planar triangle mesh nor a tetrahedral mesh");
+}
+
+std::vector<double> cell_qualities(const Mesh& mesh, const std::vector<double>& metric) {
+  return mesh.n_tetrahedra() > 0 ? qualities_in<3>(mesh, metric) : qualities_in<2>(mesh, metric);
+}
+
+}  // namespace aniso

@@ -1,0 +1,70 @@
+#pragma once
+/// Library entry point of metric-driven adaptation: what `aniso adapt` runs, for planar triangle
+/// meshes and tetrahedral meshes alike.
+///
+/// Steps: validate the mesh and the metric (SPD, finite, one per vertex), clip the metric to
+/// [hmin, hmax] and the aspect limit, limit its gradation on the input mesh, make the (clipped,
+/// graded) input the background field, adapt, and return the new mesh with the field sampled
+/// at its vertices.
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "adapt/adapt.hpp"
+#include "adapt/summary.hpp"
+#include "core/log.hpp"
+#include "core/timer.hpp"
+#include "mesh/mesh.hpp"
+#include "metric/gradation.hpp"
+#include "model/background_metric.hpp"
+
+namespace aniso {
+
+struct AdaptToMetricOptions {
+  double hmin = 0.0;                                            ///< smallest size (0: none)
+  double hmax = std::numeric_limits<double>::infinity();        ///< largest size (inf: none)
+  double max_aspect = std::numeric_limits<double>::infinity();  ///< largest/smallest size
+  double hgrad = 1.3;                                           ///< gradation β; ≤ 0 turns it off
+  /// Mixed space by default: sizes grow with the distance per principal direction, which keeps
+  /// turning stretched fields (polar-1) from collapsing their long sizes (metric/gradation.hpp).
+  GradationSpace hgrad_space = GradationSpace::kMixed;
+  double hausd = 0.01;            ///< boundary Hausdorff bound
+  double angle_deg = 45.0;        ///< ridge angle
+  bool detect_angles = true;      ///< --no-angle / -nr: false
+  MetricInterpolation interpolation = MetricInterpolation::kLogEuclidean;
+  bool check_each_phase = false;  ///< run check_mesh after every phase
+  /// Edges longer than this (in the metric) are split, shorter than its inverse collapsed: √2
+  /// makes unit meshes; a smaller value trades more elements for a narrower length spread.
+  double split_length = 1.4142135623730951;
+  std::string mesh_source = "input mesh";  ///< names the mesh in error messages
+  Log log;
+};
+
+struct AdaptToMetricResult {
+  Mesh mesh;                   ///< the adapted mesh
+  std::vector<double> metric;  ///< the field at its vertices (stride sym_size(dim))
+  MeshSummary before, after;   ///< input (against the input metric) and output
+  PhaseTimes times;            ///< seconds per phase, including preparation
+  AdaptResult engine;          ///< operator counts, passes, convergence
+  /// Empty when the targets were met; else why not (exit code 1 of the CLI).
+  std::string unmet;
+};
+
+/// Adapts a mesh of dimension D (2: planar triangles, 3: tetrahedra) to the vertex metric
+/// `metric` (stride sym_size(D), the Medit order). `metric_source` names the metric in error
+/// messages. Throws InputError on bad input.
+template <int D>
+AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric, const std::string& metric_source,
+                                    const AdaptToMetricOptions& options);
+/// The same, by the mesh's dimension; InputError when it is neither a planar triangle mesh nor
+/// a tetrahedral mesh.
+AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric, const std::string& metric_source,
+                                    const AdaptToMetricOptions& options);
+
+/// The summary of a planar or tetrahedral mesh against vertex metrics, as `aniso stats` prints it.
+MeshSummary summarize_with_metric(const Mesh& mesh, const std::vector<double>& metric);
+
+/// Per-cell quality in the vertex metrics (the summary's model), for pictures and VTU.
+std::vector<double> cell_qualities(const Mesh& mesh, const std::vector<double>& metric);
+
+}  // namespace aniso

@@ -1,0 +1,392 @@
+#include "adapt/boundary_surface.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "metric/eigen.hpp"
+
+namespace aniso {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// sin of the angle under which a tangent counts as parallel to the chord (a straight ridge) or
+// a normal as square to it (a planar face)
+constexpr double kStraightSine = 1e-9;
+// relative cross product under which two face normals count as parallel (a planar surface)
+constexpr double kPlanarSine = 1e-12;
+
+Vec3 unit(const Vec3& v) {
+  const double n = norm(v);
+  return n > 0 ? (1.0 / n) * v : v;
+}
+
+/// Bessel tangent of the curve through u, v, w at v (the parabola's), oriented from u to w.
+Vec3 bessel_tangent(const Vec3& u, const Vec3& v, const Vec3& w) {
+  const Vec3 a = v - u, b = w - v;
+  const double la = norm(a), lb = norm(b);
+  if (!(la > 0) || !(lb > 0)) return unit(w - u);
+  return unit((lb / la) * a + (la / lb) * b);
+}
+
+struct SurfaceEdge {
+  std::uint64_t key;
+  Index slot;
+};
+
+std::uint64_t edge_key(Index a, Index b) {
+  if (a > b) std::swap(a, b);
+  return static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32 | static_cast<std::uint32_t>(b);
+}
+
+/// True when face slot s traverses the edge from a to b (in its Simplex<3>::kFacet order).
+bool face_runs(const VolumeMesh& m, Index s, Index a, Index b) {
+  const Index* p = &m.c2v[4 * static_cast<size_t>(s / 4)];
+  for (int k = 0; k < 3; ++k)
+    if (p[Simplex<3>::kFacet[s % 4][k]] == a && p[Simplex<3>::kFacet[s % 4][(k + 1) % 3]] == b) return true;
+  return false;
+}
+
+/// Ridges of the surface (see the header): ref changes, folds, non-manifold surface edges.
+void detect_ridges(VolumeMesh& m, const BoundaryOptions& opt) {
+  const double cos_limit = std::cos(opt.angle_deg * kPi / 180.0);
+  std::vector<SurfaceEdge> se;
+  for (Index s = 0; s < static_cast<Index>(m.fref.size()); ++s) {
+    if (!m.alive_cell(s / 4) || m.fref[s] == kNoFacet) continue;
+    if (m.c2c[s] != kNone && m.c2c[s] < s) continue;  // an interface face once
+    const Index* p = &m.c2v[4 * static_cast<size_t>(s / 4)];
+    for (int k = 0; k < 3; ++k)
+      se.push_back({edge_key(p[Simplex<3>::kFacet[s % 4][k]], p[Simplex<3>::kFacet[s % 4][(k + 1) % 3]]), s});
+  }
+  std::sort(se.begin(), se.end(), [](const SurfaceEdge& x, const SurfaceEdge& y) {
+    return x.key < y.key || (x.key == y.key && x.slot < y.slot);
+  });
+  for (size_t i = 0; i < se.size();) {
+    size_t j = i + 1;
+    while (j < se.size() && se[j].key == se[i].key) ++j;
+    const Index a = static_cast<Index>(se[i].key >> 32), b = static_cast<Index>(se[i].key & 0xffffffffu);
+    bool ridge = j - i != 2;
+    if (!ridge) {
+      const Index s1 = se[i].slot, s2 = se[i + 1].slot;
+      ridge = m.fref[s1] != m.fref[s2];
+      if (!ridge && opt.detect_angles) {
+        Vec3 n1 = face_normal(m, s1), n2 = face_normal(m, s2);
+        // consistently oriented faces run along a shared edge in opposite directions
+        if (face_runs(m, s1, a, b) == face_runs(m, s2, a, b)) n2 = -1.0 * n2;
+        ridge = dot(n1, n2) < cos_limit * norm(n1) * norm(n2);
+      }
+    }
+    if (ridge && !m.edges.find(a, b)) m.edges.insert(a, b, {0, kTagRidgeEntity});
+    i = j;
+  }
+}
+
+}  // namespace
+
+Vec3 face_normal(const VolumeMesh& m, Index s) {
+  const Index* p = &m.c2v[4 * static_cast<size_t>(s / 4)];
+  const Vec3 a = m.point(p[Simplex<3>::kFacet[s % 4][0]]), b = m.point(p[Simplex<3>::kFacet[s % 4][1]]), c = m.point(p[Simplex<3>::kFacet[s % 4][2]]);
+  return cross(b - a, c - a);
+}
+
+void classify_boundary(VolumeMesh& m, const BoundaryOptions& opt) {
+  const Index nv = m.vertex_capacity();
+  for (Index s = 0; s < static_cast<Index>(m.ftag.size()); ++s)
+    if (m.alive_cell(s / 4) && m.fref[s] != kNoFacet && (m.ftag[s] & kTagRequiredEntity))
+      for (int k = 0; k < 3; ++k) m.vtag[m.c2v[4 * (s / 4) + Simplex<3>::kFacet[s % 4][k]]] |= kTagRequired;
+  detect_ridges(m, opt);
+  std::vector<int> ridges(static_cast<size_t>(nv), 0);
+  m.edges.for_each([&](Index a, Index b, const EdgeInfo& e) {
+    if (e.tag & kTagRequiredEntity) {
+      m.vtag[a] |= kTagRequired;
+      m.vtag[b] |= kTagRequired;
+    }
+    if (e.tag & kTagRidgeEntity) {
+      ++ridges[a];
+      ++ridges[b];
+    }
+  });
+  for (Index v = 0; v < nv; ++v) {
+    m.vtag[v] &= static_cast<std::uint8_t>(~(kTagRidge | kTagPlanar));
+    if (!m.alive_vertex(v) || !(m.vtag[v] & kTagBoundary)) continue;
+    if (m.vtag[v] & kTagRequired) m.vtag[v] |= kTagCorner;
+    if (ridges[v] > 0) m.vtag[v] |= kTagRidge;
+    if (ridges[v] == 1 || ridges[v] > 2) m.vtag[v] |= kTagCorner;
+  }
+  Ball ball;
+  const double cos_limit = std::cos(opt.angle_deg * kPi / 180.0);
+  for (Index v = 0; v < nv; ++v) {
+    if (!m.alive_vertex(v) || !(m.vtag[v] & kTagBoundary)) continue;
+    if (is_ridge_vertex(m, v) && opt.detect_angles) {
+      // a ridge that turns sharply at v makes v a corner
+      m.gather_ball(v, ball);
+      Index r[2];
+      if (ridge_neighbours(m, v, ball, r) == 2) {
+        const Vec3 a = m.point(v) - m.point(r[0]), b = m.point(r[1]) - m.point(v);
+        if (dot(a, b) < cos_limit * norm(a) * norm(b)) m.vtag[v] |= kTagCorner;
+      }
+    }
+    update_surface_vertex(m, v, ball);
+  }
+}
+
+int ridge_neighbours(const VolumeMesh& m, Index v, const Ball& ball, Index out[2]) {
+  int n = 0;
+  for (int k = 0; k < ball.size(); ++k) {
+    const Index* p = &m.c2v[4 * static_cast<size_t>(ball.cells[k])];
+    for (int i = 0; i < 4; ++i) {
+      const Index x = p[i];
+      if (x == v || (n > 0 && out[0] == x) || (n > 1 && out[1] == x)) continue;
+      if (is_ridge_edge(m, v, x)) {
+        if (n < 2) out[n] = x;
+        ++n;
+      }
+    }
+  }
+  return n;
+}
+
+void update_surface_vertex(VolumeMesh& m, Index v, Ball& ball) {
+  double* nv = &m.vdir[3 * static_cast<size_t>(v)];
+  m.vtag[v] &= static_cast<std::uint8_t>(~kTagPlanar);
+  for (int k = 0; k < 3; ++k) nv[k] = 0.0;
+  if (is_fixed(m, v) || !(m.vtag[v] & kTagBoundary)) return;
+  m.gather_ball(v, ball);
+  if (m.vtag[v] & kTagRidge) {
+    Index r[2];
+    if (ridge_neighbours(m, v, ball, r) != 2) return;
+    bessel_tangent(m.point(r[0]), m.point(v), m.point(r[1])).store(nv);
+    return;
+  }
+  // The area-weighted mean of the face normals; interface faces are seen from both sides, so
+  // each is taken once and turned to agree with the sum so far.
+  Vec3 sum{{0, 0, 0}}, first{{0, 0, 0}};
+  bool planar = true, have_first = false;
+  for (int k = 0; k < ball.size(); ++k) {
+    const Index t = ball.cells[k];
+    for (int i = 0; i < 4; ++i) {
+      const Index s = 4 * t + i;
+      if (i == ball.local[k] || m.fref[s] == kNoFacet) continue;
+      if (m.c2c[s] != kNone && m.c2c[s] < s) continue;
+      Vec3 n = face_normal(m, s);
+      if (m.c2c[s] != kNone && dot(n, sum) < 0) n = -1.0 * n;
+      if (!have_first) {
+        first = n;
+        have_first = true;
+      } else if (norm(cross(n, first)) > kPlanarSine * norm(n) * norm(first) || dot(n, first) < 0) {
+        planar = false;
+      }
+      sum = sum + n;
+    }
+  }
+  if (!have_first) return;
+  unit(sum).store(nv);
+  if (planar) m.vtag[v] |= kTagPlanar;
+}
+
+Vec3 shell_boundary_normal(const VolumeMesh& m, const Shell& sh) {
+  Vec3 sum{{0, 0, 0}};
+  for (int k = 0; k < sh.size(); ++k) {
+    const Index t = sh.cells[k];
+    // the faces of tet k containing ab are opposite ring[k] and ring[k+1]
+    for (int e = 0; e < 2; ++e) {
+      const Index s = 4 * t + m.local_index(t, sh.ring_at(k + e));
+      if (m.fref[s] == kNoFacet) continue;
+      Vec3 n = unit(face_normal(m, s));
+      if (m.c2c[s] != kNone && dot(n, sum) < 0) n = -1.0 * n;
+      sum = sum + n;
+    }
+  }
+  return unit(sum);
+}
+
+Vec3 edge_end_normal(const VolumeMesh& m, Index a, const Shell& sh) {
+  if (is_surface_vertex(m, a)) return m.direction(a);
+  return shell_boundary_normal(m, sh);
+}
+
+Vec3 ridge_curve_point(const VolumeMesh& m, Index a, Index b, double s, bool* straight) {
+  const Vec3 pa = m.point(a), pb = m.point(b);
+  const Vec3 chord = pb - pa;
+  const double len = norm(chord);
+  const Vec3 u = (1.0 / len) * chord;
+  // tangents oriented from a to b; a corner end has none
+  const bool ta_ok = is_ridge_vertex(m, a), tb_ok = is_ridge_vertex(m, b);
+  Vec3 ta = ta_ok ? m.direction(a) : u, tb = tb_ok ? m.direction(b) : u;
+  if (dot(ta, u) < 0) ta = -1.0 * ta;
+  if (dot(tb, u) < 0) tb = -1.0 * tb;
+  const double sa = norm(cross(ta, u)), sb = norm(cross(tb, u));
+  if (sa <= kStraightSine && sb <= kStraightSine) {
+    if (straight) *straight = true;
+    return pa + s * chord;
+  }
+  if (straight) *straight = false;
+  // At a corner, reflect the other end's tangent about the chord: a symmetric arc.
+  auto reflect = [&](const Vec3& t) { return 2.0 * dot(t, u) * u - t; };
+  if (!ta_ok && tb_ok) ta = reflect(tb);
+  if (!tb_ok && ta_ok) tb = reflect(ta);
+  const double s2 = s * s, s3 = s2 * s;
+  const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
+  return h00 * pa + (h10 * len) * ta + h01 * pb + (h11 * len) * tb;
+}
+
+Vec3 surface_curve_point(const Vec3& a, const Vec3& b, const Vec3& na, const Vec3& nb, double s, bool* straight) {
+  const Vec3 e = b - a;
+  const double len = norm(e);
+  const double wa = dot(e, na), wb = -dot(e, nb);
+  if (std::fabs(wa) <= kStraightSine * len && std::fabs(wb) <= kStraightSine * len) {
+    if (straight) *straight = true;
+    return a + s * e;
+  }
+  if (straight) *straight = false;
+  // PN edge curve: the cubic Bézier with inner control points on the tangent planes.
+  const Vec3 c1 = (1.0 / 3.0) * (2.0 * a + b - wa * na);
+  const Vec3 c2 = (1.0 / 3.0) * (2.0 * b + a - wb * nb);
+  const double r = 1 - s;
+  return (r * r * r) * a + (3 * r * r * s) * c1 + (3 * r * s * s) * c2 + (s * s * s) * b;
+}
+
+Vec3 pn_patch_point(const Vec3 p[3], const Vec3 n[3], const double w[3]) {
+  // control point next to p[i] towards p[j]: (2 p_i + p_j − ((p_j − p_i)·n_i) n_i) / 3
+  auto c = [&](int i, int j) { return (1.0 / 3.0) * (2.0 * p[i] + p[j] - dot(p[j] - p[i], n[i]) * n[i]); };
+  const Vec3 b01 = c(0, 1), b10 = c(1, 0), b12 = c(1, 2), b21 = c(2, 1), b20 = c(2, 0), b02 = c(0, 2);
+  const Vec3 e = (1.0 / 6.0) * (b01 + b10 + b12 + b21 + b20 + b02);
+  const Vec3 v = (1.0 / 3.0) * (p[0] + p[1] + p[2]);
+  const Vec3 centre = e + 0.5 * (e - v);
+  const double u0 = w[0], u1 = w[1], u2 = w[2];
+  return (u0 * u0 * u0) * p[0] + (u1 * u1 * u1) * p[1] + (u2 * u2 * u2) * p[2] +
+         (3 * u0 * u0 * u1) * b01 + (3 * u0 * u1 * u1) * b10 + (3 * u1 * u1 * u2) * b12 +
+         (3 * u1 * u2 * u2) * b21 + (3 * u2 * u2 * u0) * b20 + (3 * u2 * u0 * u0) * b02 + (6 * u0 * u1 * u2) * centre;
+}
+
+double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  // Ericson, Real-Time Collision Detection §5.1.5: the closest point by Voronoi regions.
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return norm(ap);
+  const Vec3 bp = p - b;
+  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return norm(bp);
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return norm(p - (a + (d1 / (d1 - d3)) * ab));
+  const Vec3 cp = p - c;
+  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return norm(cp);
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return norm(p - (a + (d2 / (d2 - d6)) * ac));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return norm(p - (b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b)));
+  const double denom = 1.0 / (va + vb + vc);
+  return norm(p - (a + (vb * denom) * ab + (vc * denom) * ac));
+}
+
+Vec3 tangential_part(const Vec3& d, const Vec3& n) {
+  Vec3 r = d;
+  for (int k = 0; k < 3; ++k)
+    if (n[(k + 1) % 3] == 0.0 && n[(k + 2) % 3] == 0.0) {
+      r[k] = 0.0;  // an axis-aligned plane: leave that coordinate exactly as it is
+      return r;
+    }
+  const double nn = dot(n, n);
+  return nn > 0 ? d - (dot(d, n) / nn) * n : d;
+}
+
+namespace {
+
+/// The point of the PN surface over the faces around v (v at its old place) that lies along the
+/// normal of the face containing the tangential trial point y. False when y leaves the faces.
+bool lift_to_surface(const VolumeMesh& m, const Ball& ball, const Vec3& y, Vec3& out) {
+  for (int k = 0; k < ball.size(); ++k) {
+    const Index t = ball.cells[k];
+    for (int i = 0; i < 4; ++i) {
+      const Index s = 4 * t + i;
+      if (i == ball.local[k] || m.fref[s] == kNoFacet) continue;
+      const Index* p = m.cell(t);
+      Vec3 q[3], nq[3];
+      for (int j = 0; j < 3; ++j) q[j] = m.point(p[Simplex<3>::kFacet[i][j]]);
+      const Vec3 n = cross(q[1] - q[0], q[2] - q[0]);
+      const double nn = dot(n, n);
+      if (!(nn > 0)) continue;
+      double w[3];
+      for (int j = 0; j < 3; ++j) w[j] = dot(cross(q[(j + 1) % 3] - y, q[(j + 2) % 3] - y), n) / nn;
+      if (w[0] < -1e-12 || w[1] < -1e-12 || w[2] < -1e-12) continue;
+      const Vec3 un = (1.0 / std::sqrt(nn)) * n;
+      for (int j = 0; j < 3; ++j) {
+        const Index x = p[Simplex<3>::kFacet[i][j]];
+        nq[j] = is_surface_vertex(m, x) ? m.direction(x) : un;
+        if (dot(nq[j], un) < 0) nq[j] = -1.0 * nq[j];
+      }
+      out = pn_patch_point(q, nq, w);
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+Vec3 BoundaryRules<3, 3>::split_point(const Shell& sh, const Vec3& pa, const Vec3& pb, double s) const {
+  const Vec3 chord = pa + s * (pb - pa);
+  const Index a = sh.a, b = sh.b;
+  const Vec3 x = is_ridge_edge(m_, a, b) ? ridge_curve_point(m_, a, b, s)
+                                         : surface_curve_point(pa, pb, edge_end_normal(m_, a, sh), edge_end_normal(m_, b, sh), s);
+  const Vec3 bow = x - chord;
+  const double dev = norm(bow);
+  return dev > opt_.hausd ? chord + (opt_.hausd / dev) * bow : x;
+}
+
+bool BoundaryRules<3, 3>::feature_allows_collapse(Index v, Index w, const Ball& ball, Index& other) const {
+  other = kNone;
+  if (!is_ridge_vertex(m_, v)) return true;
+  if (!is_ridge_edge(m_, v, w)) return false;
+  Index r[2];
+  if (ridge_neighbours(m_, v, ball, r) != 2) return false;
+  other = r[0] == w ? r[1] : r[0];
+  return other != w;
+}
+
+bool BoundaryRules<3, 3>::feature_allows_merge(Index v, Index w) const {
+  const bool ridge = is_ridge_vertex(m_, v);
+  if (ridge != is_ridge_vertex(m_, w)) return false;
+  if (ridge) return is_ridge_edge(m_, v, w);
+  return (m_.vtag[v] & kTagPlanar) && (m_.vtag[w] & kTagPlanar);
+}
+
+bool BoundaryRules<3, 3>::place(Index v, const Ball& ball, const Vec3& d, Vec3& x) const {
+  const Vec3 pv = m_.point(v);
+  if (is_ridge_vertex(m_, v)) {
+    Index r[2];
+    if (ridge_neighbours(m_, v, ball, r) != 2) return false;
+    const Vec3 t = m_.direction(v);
+    const double along = dot(d, t);
+    const Index far = dot(m_.point(r[0]) - pv, t) * along > 0 ? r[0] : r[1];
+    x = ridge_curve_point(m_, v, far, std::min(0.45, std::fabs(along) / norm(m_.point(far) - pv)));
+    return true;
+  }
+  if (!is_surface_vertex(m_, v)) return false;
+  x = pv + tangential_part(d, m_.direction(v));
+  if (m_.vtag[v] & kTagPlanar) return true;
+  return lift_to_surface(m_, ball, x, x);
+}
+
+int BoundaryRules<3, 3>::move_directions(Index v, const Sym3& metric, Vec3* dirs) const {
+  if (is_ridge_vertex(m_, v)) {
+    dirs[0] = m_.direction(v);
+    return 1;
+  }
+  if (!is_surface_vertex(m_, v)) return 0;
+  // the principal axes, one unit of metric length each, kept when at least a tenth of that
+  // remains in the tangent plane
+  const SymEigen<3> e = sym_eigen(metric);
+  int n = 0;
+  for (int i = 0; i < 3; ++i) {
+    const Vec3 d = tangential_part((1.0 / std::sqrt(e.values[i])) * e.vectors[i], m_.direction(v));
+    if (quad_form(metric, d) > 0.01) dirs[n++] = d;
+  }
+  return n;
+}
+
+}  // namespace aniso

@@ -1,0 +1,220 @@
+#pragma once
+/// Engine<D, Model>: the one adaptation engine, for every simplex dimension and every length
+/// model. It holds the mesh, the model, the boundary policy of the mesh's kind
+/// (BoundaryRules<D, A>, boundary.hpp), the validity policy (CellValidity<D, A>, validity.hpp),
+/// the options and reusable buffers, and offers the local operators:
+///   split (split.hpp), collapse and merge (collapse.hpp), swaps (swap.hpp: the only kernels
+///   that differ by dimension), smoothing and compass-search optimisation (smooth.hpp).
+/// Each is gather → evaluate → commit: `evaluate_*` fills a Cavity (cavity.hpp) without touching
+/// the mesh, `commit` applies it; the `*_edge` / `*_vertex` shorthands do both with the
+/// engine's own cavity. The driver (driver.hpp) runs them in named phases.
+///
+/// Instantiations: ⟨2, MetricModel<2>⟩ (planar metric adaptation), ⟨2, EmbeddingModel<2>⟩ (HDE
+/// in R⁵), ⟨3, MetricModel<3>⟩ (tetrahedral metric adaptation).
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "adapt/boundary.hpp"
+#include "adapt/cavity.hpp"
+#include "adapt/operation.hpp"
+#include "adapt/simplex_mesh.hpp"
+#include "adapt/validity.hpp"
+#include "model/length_model.hpp"
+
+namespace aniso {
+
+/// Thresholds of the operators. Lengths are in the model's unit (1 = ideal edge). Where a
+/// default differs by dimension it was tuned per dimension on the reference protocol.
+template <int D>
+struct EngineOptions {
+  double split_length = 1.4142135623730951;     ///< split edges longer than this
+  double collapse_length = 0.7071067811865476;  ///< collapse edges shorter than this
+  double collapse_max_new_length = 1.41;        ///< a collapse may not make an edge longer
+  /// No collapse, merge or swap may leave a worst quality below this (unless it was lower).
+  double quality_floor = D == 2 ? 0.02 : 0.1;
+  /// A split may not divide the worst quality of its cells by more than 1 / this: a new cell 20
+  /// times worse than its parent is near-degenerate (a split point almost in the plane of the
+  /// opposite facet in the model), and no later operation repairs it. 0: no such rule.
+  double split_quality_ratio = D == 2 ? 0.05 : 0.0;
+  double smooth_quality_floor = D == 2 ? 0.5 : 0.4;  ///< a smoothing move for lengths keeps this quality
+  double smooth_min_move = 0.02;                     ///< smaller moves (model length) are skipped
+  double swap_gain = D == 2 ? 1.02 : 1.01;           ///< a swap must raise the worst quality this much
+  /// The anisotropic Delaunay criterion instead of quality for 2D swaps (Bossen–Heckbert). Not
+  /// in 3D: a Delaunay tetrahedralisation is full of slivers, tetrahedral swaps go by quality.
+  bool delaunay_swap = false;
+  /// A ball this good with every edge length in [1/skip_band, skip_band] is not smoothed for
+  /// lengths (it has little to gain; 3D, where a ball has ~25 cells). 2 (off) in 2D.
+  double smooth_skip_quality = D == 2 ? 2.0 : 0.5;
+  double smooth_skip_band = 1.25;
+  /// The compass search of optimize_vertex halves its step from 0.25 while it is above this,
+  /// in at most optimize_max_steps steps.
+  double optimize_min_step = D == 2 ? 0.25 / 64 : 0.01;
+  int optimize_max_steps = D == 2 ? 1000 : 24;
+  BoundaryOptions boundary;
+};
+
+/// What a smoothing move aims at.
+enum class SmoothGoal { kLength, kQuality };
+
+template <int D, class Model>
+class Engine {
+ public:
+  static constexpr int A = Model::kAmbient;
+  static_assert(is_length_model<Model, D>());
+  using Mesh = SimplexMesh<D, A>;
+  using Point = typename Model::Point;
+  using Position = Vec<A>;
+  using Rules = BoundaryRules<D, A>;
+  using Validity = CellValidity<D, A>;
+  using CavityT = Cavity<D, Point>;
+
+  Engine(Mesh& mesh, Model& model, const EngineOptions<D>& options)
+      : mesh_(mesh), model_(model), opt_(options), rules_(mesh, options.boundary), min_move_(options.smooth_min_move) {}
+
+  Mesh& mesh() { return mesh_; }
+  const Mesh& mesh() const { return mesh_; }
+  Model& model() { return model_; }
+  const Model& model() const { return model_; }
+  Rules& boundary() { return rules_; }
+  const EngineOptions<D>& options() const { return opt_; }
+  /// The smallest smoothing move worth making now (the driver raises it while the mesh is still
+  /// changing a lot: moves there are soon undone by the next splits and collapses).
+  void set_smooth_min_move(double m) { min_move_ = m; }
+
+  Point point(Index v) const { return model_.point(v, mesh_.point(v)); }
+  double length(Index a, Index b) const { return model_.length(point(a), point(b)); }
+  /// Quality of cell c, from the mesh's cache when it is known.
+  double quality(Index c) const {
+    double& q = mesh_.cquality[c];
+    if (q != q) {  // NaN: not known since c last changed
+      Point p[D + 1];
+      const Point* pp[D + 1];
+      for (int i = 0; i <= D; ++i) {
+        p[i] = point(mesh_.cell(c)[i]);
+        pp[i] = &p[i];
+      }
+      q = model_.quality(pp);
+    }
+    return q;
+  }
+  /// Quality of cell c with its local vertex l at p instead.
+  double quality_with(Index c, int l, const Point& p) const;
+  /// Whether cell c stays valid with its local vertex l at x.
+  bool valid_with(Index c, int l, const double* x) const {
+    const double* now[D + 1];
+    const double* moved[D + 1];
+    for (int i = 0; i <= D; ++i) now[i] = moved[i] = mesh_.coords(mesh_.cell(c)[i]);
+    moved[l] = x;
+    return Validity::valid(moved, now);
+  }
+  bool on_boundary(Index v) const { return (mesh_.vtag[v] & kTagBoundary) != 0; }
+
+  // Evaluations (the mesh untouched) and their commit.
+  CavityT& evaluate_split(Index a, Index b, double fraction, CavityT& cav);
+  CavityT& evaluate_collapse(Index v, Index w, CavityT& cav);
+  CavityT& evaluate_merge(Index v, Index w, CavityT& cav);
+  /// The swap of edge ab: the best retriangulation of its shell (2D: the flip of the quad's
+  /// diagonal). With `for_length`, for a short edge: every new edge in the length band and the
+  /// worst quality at least `gain` × the old one (and the floor); else the worst quality must
+  /// rise by `gain`.
+  CavityT& evaluate_swap(Index a, Index b, double gain, bool for_length, CavityT& cav);
+  /// 3D, 2 → 3: the two tetrahedra on interior face `face` of c become three around the edge
+  /// joining their apexes.
+  CavityT& evaluate_face_swap(Index c, int face, CavityT& cav);
+  CavityT& evaluate_smooth(Index v, SmoothGoal goal, CavityT& cav);
+  CavityT& evaluate_optimize(Index v, SmoothGoal goal, CavityT& cav);
+  OpResult commit(CavityT& cav);
+
+  // Shorthands: evaluate with the engine's cavity, commit when applicable.
+  OpResult split_edge(Index a, Index b, double fraction = 0.5, Index* new_vertex = nullptr);
+  OpResult collapse_edge(Index remove, Index keep) { return apply(evaluate_collapse(remove, keep, cav_)); }
+  OpResult merge_edge(Index v, Index w) { return apply(evaluate_merge(v, w, cav_)); }
+  OpResult swap_edge(Index a, Index b) { return apply(evaluate_swap(a, b, opt_.swap_gain, false, cav_)); }
+  OpResult swap_short_edge(Index a, Index b, double keep) { return apply(evaluate_swap(a, b, keep, true, cav_)); }
+  OpResult swap_face(Index c, int face) { return apply(evaluate_face_swap(c, face, cav_)); }
+  OpResult smooth_vertex(Index v, SmoothGoal goal = SmoothGoal::kLength) { return apply(evaluate_smooth(v, goal, cav_)); }
+  OpResult optimize_vertex(Index v, SmoothGoal goal = SmoothGoal::kQuality) {
+    return apply(evaluate_optimize(v, goal, cav_));
+  }
+
+  // The rules of a collapse, each on its own (the evaluation runs them in the order below but
+  // for the link condition, which it runs second; tests call them one by one).
+  /// v may go: it is not fixed; on the boundary, vw lies in a boundary facet (a boundary vertex
+  /// slides only along the boundary) and the boundary policy agrees (a ridge vertex only along
+  /// its ridge); no cell on the edge has both of its merged facets on the boundary (a pinch).
+  OpResult boundary_allows(CavityT& cav);
+  /// Every cell of v's ball that stays is valid with w in place of v.
+  bool renamed_cells_positive(const CavityT& cav) const;
+  /// The common neighbours of v and w are exactly the other vertices of the cells on the edge:
+  /// otherwise the collapse would pinch the mesh (an edge, or a facet, twice). For an interior v
+  /// positive renamed cells imply it (they tile v's ball, whose boundary then holds every
+  /// common neighbour), so it is checked for boundary vertices, where the ball's region changes.
+  bool link_condition_holds(CavityT& cav);
+  /// No new edge (from w to a neighbour of v that is not a neighbour of w) longer than
+  /// collapse_max_new_length.
+  bool new_edges_short_enough(const CavityT& cav);
+  /// The worst new quality (kept in cav.quality) is above the floor, or above the worst quality
+  /// it replaces.
+  bool quality_acceptable(CavityT& cav) const;
+  /// v is within hausd of the boundary facets that replace its own (through w instead of v),
+  /// when they leave their line or plane: on a flat boundary the domain does not change.
+  bool stays_within_hausd(CavityT& cav) const;
+
+  /// The distinct vertices of the ball's cells other than `centre`, into `out` (cleared), each
+  /// marked with the current generation in vmark (vmark_gen).
+  void collect_neighbours(const Ball& b, Index centre, std::vector<Index>& out);
+
+ private:
+  OpResult apply(CavityT& cav) { return cav.applicable() ? commit(cav) : cav.outcome; }
+  void commit_split(CavityT& cav);
+  void commit_collapse(CavityT& cav);
+  void commit_move(CavityT& cav);
+  /// The worst quality of ball b with its vertex at p, stopping once below stop_below.
+  double ball_quality_at(const Ball& b, const Point& p, double stop_below) const;
+  bool ball_valid_at(const Ball& b, const Position& x) const {
+    for (int k = 0; k < b.size(); ++k)
+      if (!valid_with(b.cells[k], b.local[k], x.v.data())) return false;
+    return true;
+  }
+  double min_quality(const std::vector<Index>& cells) const {
+    double q = 1e300;
+    for (Index c : cells) q = std::min(q, quality(c));
+    return q;
+  }
+  /// The smoothing target of vertex v at pv (its neighbours' points in `points_`).
+  bool smoothing_target(SmoothGoal goal, const Ball& ball, const Point& pv, Position& target) const;
+  /// Where v goes when moved by d: v + d inside, the boundary policy's point on the boundary.
+  bool place(Index v, const Ball& ball, const Position& d, Position& x) const {
+    if (!on_boundary(v)) {
+      x = mesh_.point(v) + d;
+      return true;
+    }
+    return rules_.place(v, ball, d, x);
+  }
+  CavityT& evaluate_swap_2d(Index a, Index b, double gain, bool for_length, CavityT& cav);
+  CavityT& evaluate_swap_3d(Index a, Index b, double gain, bool for_length, CavityT& cav);
+  /// 3D: the triangulation of a shell's ring polygon (the points in points_) whose worst
+  /// tetrahedron over a and under b is best (see swap.hpp).
+  struct RingTriangulation {
+    static constexpr int kMaxRing = 7;
+    int ikj[kMaxRing - 2][3];
+    int n = 0;
+  };
+  double triangulate_ring(const Point& pa, const Point& pb, double q_need, RingTriangulation& out);
+
+  Mesh& mesh_;
+  Model& model_;
+  EngineOptions<D> opt_;
+  Rules rules_;
+  double min_move_;
+  CavityT cav_;
+  ReplaceScratch<D> replace_;
+  // scratch of the operators (no allocation in the hot loop once warm)
+  std::vector<Index> verts_, verts2_;
+  std::vector<Point> points_;
+  std::vector<std::uint32_t> vmark_;
+  std::uint32_t vmark_gen_ = 0;
+};
+
+}  // namespace aniso

@@ -1,0 +1,260 @@
+#pragma once
+/// Vertex moves in the model, with two goals:
+///   - lengths: each neighbour x proposes the point on the ray x → v at unit model distance from
+///     x; the target is their mean. The move is kept when the worst quality of the ball does
+///     not drop, or when the edges get closer to unit length while the worst quality stays above
+///     smooth_quality_floor;
+///   - quality: each facet opposite v proposes the apex of the regular simplex over it in the
+///     model (ideal_apex); the target is their mean, kept only when the worst quality of the
+///     ball rises and no edge leaves the length band for the worse.
+/// Targets are tried with relaxation 1, 1/2, 1/4; no cell may become invalid. A boundary vertex
+/// goes where its boundary policy puts it (on its curve, plane, patch or ridge: place()).
+///
+/// optimize_vertex: a compass search for the position where the worst quality of the ball is
+/// best (kQuality), or where its edges are closest to unit length with the worst quality kept
+/// above the relaxed floor (kLength): steps of h model units along fixed directions — in the
+/// plane 8 (every 45°: cheap, and finer than the two axes on curved fields), in space ± the
+/// model's principal axes (26 directions would triple the cost of the 3D polish); on the
+/// boundary, the directions its policy allows — the best improving one taken, h halved when
+/// none improves, from 0.25 down to optimize_min_step. For the worst elements and the last
+/// edges out of the band, where the averaged targets of smooth_vertex stall.
+#include <algorithm>
+#include <cmath>
+
+#include "adapt/engine.hpp"
+#include "metric/eigen.hpp"
+
+namespace aniso {
+
+/// Penalty of an edge length l: symmetric in l and 1/l, zero at 1, and much steeper outside
+/// [1/√2, √2] so that bringing one edge into the band outweighs small changes inside it.
+inline double length_deviation(double l) {
+  const double r = l > 1 ? l : 1 / l;  // ≥ 1, the same for l and 1/l
+  const double d = r - 1;
+  constexpr double kBand = 0.41421356237309515;  // √2 − 1
+  const double out = d > kBand ? d - kBand + 0.05 : 0.0;
+  return d * d + 20.0 * out * out;
+}
+
+template <int D, class Model>
+double Engine<D, Model>::quality_with(Index c, int l, const Point& p) const {
+  Point q[D + 1];
+  const Point* pp[D + 1];
+  for (int i = 0; i <= D; ++i) {
+    if (i != l) q[i] = point(mesh_.cell(c)[i]);
+    pp[i] = i == l ? &p : &q[i];
+  }
+  return model_.quality(pp);
+}
+
+template <int D, class Model>
+double Engine<D, Model>::ball_quality_at(const Ball& b, const Point& p, double stop_below) const {
+  double q_min = 1e300;
+  for (int k = 0; k < b.size() && q_min >= stop_below; ++k) q_min = std::min(q_min, quality_with(b.cells[k], b.local[k], p));
+  return q_min;
+}
+
+template <int D, class Model>
+bool Engine<D, Model>::smoothing_target(SmoothGoal goal, const Ball& ball, const Point& pv, Position& target) const {
+  Position sum{};
+  int count = 0;
+  if (goal == SmoothGoal::kLength) {
+    // each neighbour proposes the point at unit model distance from it on its ray to v
+    for (const Point& p : points_) {
+      const double l = model_.length(p, pv);
+      if (!(l > 0)) continue;
+      sum = sum + (p.x + (1.0 / l) * (pv.x - p.x));
+      ++count;
+    }
+  } else {
+    // each facet opposite v proposes the apex of the regular simplex over it
+    for (int k = 0; k < ball.size(); ++k) {
+      const Index* p = mesh_.cell(ball.cells[k]);
+      Point f[D];
+      const Point* pf[D];
+      for (int j = 0; j < D; ++j) {
+        f[j] = point(p[Simplex<D>::kApexFacet[ball.local[k]][j]]);
+        pf[j] = &f[j];
+      }
+      sum = sum + model_.ideal_apex(pf, pv);
+      ++count;
+    }
+  }
+  if (count == 0) return false;
+  target = (1.0 / count) * sum;
+  return true;
+}
+
+template <int D, class Model>
+typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_smooth(Index v, SmoothGoal goal, CavityT& cav) {
+  Mesh& m = mesh_;
+  cav.reset(CavityKind::kMove);
+  cav.v = v;
+  if (is_fixed(m, v)) return cav.conclude(OpResult::kRejectedBoundary);
+  Ball& ball = cav.ball;
+  m.gather_ball(v, ball);
+  const Point pv = point(v);
+
+  // gather the neighbours, the worst quality and the length energy
+  collect_neighbours(ball, v, verts_);
+  points_.clear();
+  for (Index x : verts_) points_.push_back(point(x));
+  double old_min = 1e300, old_energy = 0;
+  for (Index c : ball.cells) old_min = std::min(old_min, quality(c));
+  bool in_band = true;
+  for (const Point& p : points_) {
+    const double l = model_.length(pv, p);
+    old_energy += length_deviation(l);
+    in_band = in_band && l * opt_.smooth_skip_band >= 1.0 && l <= opt_.smooth_skip_band;
+  }
+  // a good ball with every edge near unit length has little to gain from a move for lengths
+  if (goal == SmoothGoal::kLength && in_band && old_min >= opt_.smooth_skip_quality) return cav.conclude(OpResult::kRejectedLength);
+
+  Position target;
+  if (!smoothing_target(goal, ball, pv, target)) return cav.conclude(OpResult::kRejectedLength);
+  const Position step = target - pv.x;
+  for (double relax : {1.0, 0.5, 0.25}) {
+    Position x;
+    if (!place(v, ball, relax * step, x)) return cav.conclude(OpResult::kRejectedBoundary);
+    // a move of a small fraction of an edge is not worth its cost (nor its stamp)
+    if (relax == 1.0 && model_.local_length(pv, x - pv.x) < min_move_) return cav.conclude(OpResult::kRejectedLength);
+    if (!ball_valid_at(ball, x)) continue;
+    const Point px = model_.make(x, pv);
+    // below this the move is refused whatever the rest gives: stop scoring there
+    const double hopeless = goal == SmoothGoal::kQuality ? old_min * (1.0 + 1e-6) : std::min(old_min, opt_.smooth_quality_floor);
+    const double new_min = ball_quality_at(ball, px, hopeless);
+    if (new_min < hopeless) continue;
+    bool keep;
+    if (goal == SmoothGoal::kQuality) {
+      // better worst quality, without pushing an edge out of the length band
+      keep = new_min > old_min * (1.0 + 1e-6);
+      for (size_t j = 0; j < points_.size() && keep; ++j) {
+        const double l_new = model_.length(px, points_[j]);
+        if (l_new > opt_.split_length || l_new < opt_.collapse_length)
+          keep = length_deviation(l_new) <= length_deviation(model_.length(pv, points_[j]));
+      }
+    } else {
+      double new_energy = 0;
+      for (const Point& p : points_) new_energy += length_deviation(model_.length(px, p));
+      keep = new_min >= old_min || (new_energy < old_energy && new_min >= opt_.smooth_quality_floor);
+    }
+    if (!keep) continue;
+    cav.point = px;
+    cav.quality = new_min;
+    return cav.conclude(OpResult::kApplied);
+  }
+  return cav.conclude(OpResult::kRejectedQuality);
+}
+
+template <int D, class Model>
+typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_optimize(Index v, SmoothGoal goal, CavityT& cav) {
+  Mesh& m = mesh_;
+  cav.reset(CavityKind::kMove);
+  cav.v = v;
+  if (is_fixed(m, v)) return cav.conclude(OpResult::kRejectedBoundary);
+  Ball& ball = cav.ball;
+  m.gather_ball(v, ball);
+  collect_neighbours(ball, v, verts_);
+  points_.clear();
+  for (Index x : verts_) points_.push_back(point(x));
+  const Point p0 = point(v);
+  double q0 = 1e300;
+  for (Index c : ball.cells) q0 = std::min(q0, quality(c));
+  auto energy = [&](const Point& p) {
+    double e = 0;
+    for (const Point& y : points_) e += length_deviation(model_.length(p, y));
+    return e;
+  };
+  // the objective, higher is better: the worst quality, or minus the length energy with the
+  // worst quality kept above the relaxed floor (or where it was, when below)
+  const bool lengths = goal == SmoothGoal::kLength;
+  const double q_keep = std::min(q0, opt_.smooth_quality_floor);
+  const double f0 = lengths ? -energy(p0) : q0;
+
+  // the search directions, each one unit of model length long at v
+  Position dir[8];
+  int nd = 0;
+  const auto metric = model_.local_metric(p0);
+  if (on_boundary(v)) {
+    Position raw[3];
+    const int n = rules_.move_directions(v, metric, raw);
+    for (int i = 0; i < n; ++i) {
+      const double l = model_.local_length(p0, raw[i]);
+      if (l > 0) dir[nd++] = (1.0 / l) * raw[i];
+    }
+  } else if constexpr (D == 2) {
+    for (int k = 0; k < 4; ++k) {
+      const double a = k * 0.7853981633974483;
+      const Position d{{std::cos(a), std::sin(a)}};
+      dir[nd++] = (1.0 / model_.local_length(p0, d)) * d;
+    }
+  } else {
+    const SymEigen<A> e = sym_eigen(metric);
+    for (int i = 0; i < A; ++i) {
+      const Position d = (1.0 / std::sqrt(e.values[i])) * e.vectors[i];
+      dir[nd++] = (1.0 / model_.local_length(p0, d)) * d;
+    }
+  }
+  if (nd == 0) return cav.conclude(OpResult::kRejectedBoundary);
+  constexpr double kNo = -1e300;
+  // the objective at x, or kNo when invalid or not above `need`
+  auto score = [&](const Position& x, Point& px, double need) {
+    if (!ball_valid_at(ball, x)) return kNo;
+    px = model_.make(x, p0);
+    if (lengths) {
+      const double f = -energy(px);
+      if (!(f > need)) return kNo;
+      return ball_quality_at(ball, px, q_keep) >= q_keep ? f : kNo;
+    }
+    const double qmin = ball_quality_at(ball, px, std::nextafter(need, 2.0));
+    if (!(qmin > need)) return kNo;
+    // no edge pushed out of the length band for the worse
+    for (size_t j = 0; j < points_.size(); ++j) {
+      const double l_new = model_.length(px, points_[j]);
+      if ((l_new > opt_.split_length || l_new < opt_.collapse_length) &&
+          length_deviation(l_new) > length_deviation(model_.length(p0, points_[j])))
+        return kNo;
+    }
+    return qmin;
+  };
+  // compass search: the best of the 2 nd moves of size h, else halve h
+  Point best = p0, trial;
+  double f_best = f0;
+  double h = 0.25;
+  for (int iter = 0; iter < opt_.optimize_max_steps && h > opt_.optimize_min_step; ++iter) {
+    int pick = -1;
+    Point pick_point;
+    double f_pick = f_best + 1e-6 * std::fabs(f_best) + 1e-12;
+    for (int k = 0; k < 2 * nd; ++k) {
+      Position x;
+      if (!place(v, ball, (best.x - p0.x) + ((k & 1) ? -h : h) * dir[k / 2], x)) continue;
+      const double f = score(x, trial, f_pick);
+      if (f > f_pick) {
+        f_pick = f;
+        pick = k;
+        pick_point = trial;
+      }
+    }
+    if (pick < 0) {
+      h *= 0.5;
+      continue;
+    }
+    best = pick_point;
+    f_best = f_pick;
+  }
+  if (!(f_best > f0 + 1e-6 * std::fabs(f0) + 1e-12))
+    return cav.conclude(lengths ? OpResult::kRejectedLength : OpResult::kRejectedQuality);
+  cav.point = best;
+  return cav.conclude(OpResult::kApplied);
+}
+
+template <int D, class Model>
+void Engine<D, Model>::commit_move(CavityT& cav) {
+  Mesh& m = mesh_;
+  m.set_point(cav.v, cav.point.x);
+  model_.store(cav.v, cav.point);
+  for (Index c : cav.ball.cells) m.touch(c);
+  if (on_boundary(cav.v) && !is_fixed(m, cav.v)) rules_.refresh(cav.v);
+}
+
+}  // namespace aniso

@@ -1,0 +1,159 @@
+#pragma once
+/// MetricModel<D>: the engine's length model for a metric field, in the plane (D = 2) and in
+/// space (D = 3). Built on the pure metric functions of src/metric.
+///
+/// Each vertex carries its metric (sampled from the field when the vertex is made or moved), its
+/// logarithm and a hint for the next field query near it. Edge lengths use the two endpoint
+/// metrics with the geometric rule of metric/length.hpp. Element quality is the mean ratio of
+/// metric/quality.hpp in the mean of the vertex metrics:
+///   - log-Euclidean, exp(Σ log M_i / (D + 1)) (the default in 3D): across a boundary layer the
+///     vertex metrics of one tetrahedron differ by factors of two and more, and the plain mean
+///     keeps the largest eigenvalue of each, so a tetrahedron that the metric at its centroid
+///     (what an independent checker uses) scores 0.29 scored 0.41 — the engine did not see its
+///     worst elements. The log-Euclidean mean scored the same ones within 0.01 (UGAWG polar-1).
+///     Each vertex keeps its log M, so the mean costs one exponential of the traceless part (the
+///     quality does not depend on the scale), and none where the metrics are equal.
+///   - arithmetic, Σ M_i / (D + 1) (the default in 2D, where it measured better: see
+///     kDefaultMean).
+#include <cmath>
+#include <vector>
+
+#include "core/types.hpp"
+#include "core/vec.hpp"
+#include "metric/length.hpp"
+#include "metric/log_euclidean.hpp"
+#include "metric/quality.hpp"
+#include "metric/spd.hpp"
+#include "model/metric_field.hpp"
+
+namespace aniso {
+
+template <int D>
+struct MetricPoint {
+  Vec<D> x;
+  Sym<D> m;    ///< the metric (1/length²)
+  Sym<D> log;  ///< log m
+  Index hint = kNone;
+  /// A point with metric m (its logarithm computed here).
+  static MetricPoint with_metric(const Vec<D>& x, const Sym<D>& m, Index hint = kNone) {
+    return {x, m, metric_log(m), hint};
+  }
+};
+
+/// How the metric of a simplex is made from its vertices' (quality, ideal apex).
+enum class MetricMean { kLogEuclidean, kArithmetic };
+
+template <int D>
+class MetricModel {
+ public:
+  using Point = MetricPoint<D>;
+  static constexpr int kDim = D;
+  static constexpr int kAmbient = D;  ///< the positions are in R^D
+  static constexpr const char* kName = "metric";
+  static constexpr int kN = sym_size(D);
+  /// The mean of each dimension by default. 2D: the plain mean; measured on the reference
+  /// protocol and the function loop against the log-Euclidean one (see bench/RESULTS.md,
+  /// "engine-2d-mean").
+  static constexpr MetricMean kDefaultMean = D == 2 ? MetricMean::kArithmetic : MetricMean::kLogEuclidean;
+
+  explicit MetricModel(const MetricField<D>& field, MetricMean mean = kDefaultMean) : field_(field), mean_(mean) {}
+
+  /// Stored data of vertex v (the mesh gives the coordinates).
+  Point point(Index v, const Vec<D>& x) const {
+    const size_t k = kN * static_cast<size_t>(v);
+    return {x, Sym<D>::load(&metric_[k]), Sym<D>::load(&log_[k]), hint_[v]};
+  }
+  /// A new point at x; `near` is a stored point close to x (its hint seeds the field query).
+  Point make(const Vec<D>& x, const Point& near) const {
+    const MetricSample<D> s = field_.eval(x, near.hint);
+    return {x, s.m, s.log, s.hint};
+  }
+  void store(Index v, const Point& p) {
+    if (static_cast<size_t>(v) >= hint_.size()) {
+      metric_.resize(kN * (static_cast<size_t>(v) + 1));
+      log_.resize(kN * (static_cast<size_t>(v) + 1));
+      hint_.resize(static_cast<size_t>(v) + 1, kNone);
+    }
+    p.m.store(&metric_[kN * static_cast<size_t>(v)]);
+    p.log.store(&log_[kN * static_cast<size_t>(v)]);
+    hint_[v] = p.hint;
+  }
+  /// Room for `n` vertices without reallocation during the adaptation.
+  void reserve(Index n) {
+    metric_.reserve(kN * static_cast<size_t>(n));
+    log_.reserve(kN * static_cast<size_t>(n));
+    hint_.reserve(n);
+  }
+
+  double length(const Point& a, const Point& b) const {
+    const Vec<D> e = b.x - a.x;
+    return geometric_edge_length(metric_length(a.m, e), metric_length(b.m, e));
+  }
+  /// Length of a small displacement d at p.
+  double local_length(const Point& p, const Vec<D>& d) const { return std::sqrt(quad_form(p.m, d)); }
+  const Sym<D>& local_metric(const Point& p) const { return p.m; }
+
+  /// Parameter t in (0, 1) along a→b at which the metric length from a reaches the fraction f
+  /// of the whole under the geometric rule: with r = lb/la, la (r^t − 1)/ln r = f la (r − 1)/ln r,
+  /// so t = ln(1 + f(r − 1)) / ln r (t = f for a constant metric; f = ½ is the metric midpoint).
+  double split_parameter(const Point& a, const Point& b, double f = 0.5) const {
+    const Vec<D> e = b.x - a.x;
+    const double r = std::sqrt(quad_form(b.m, e) / quad_form(a.m, e));
+    if (!(r > 0) || !std::isfinite(r)) return f;
+    if (std::fabs(r - 1.0) < 1e-3) return f + 0.5 * f * (1.0 - f) * (r - 1.0);
+    return std::log1p(f * (r - 1.0)) / std::log(r);
+  }
+
+  /// Signed mean-ratio quality of the simplex p[0..D] in the mean of its vertex metrics.
+  double quality(const Point* const* p) const {
+    double sqrt_det;
+    const Sym<D> m = mean_metric(p, D + 1, &sqrt_det);
+    const double* x[D + 1];
+    for (int i = 0; i <= D; ++i) x[i] = p[i]->x.v.data();
+    return metric_quality<D>(x, m, sqrt_det);
+  }
+
+  /// The apex making (facet, apex) the regular simplex in the mean metric of the facet and v.
+  Vec<D> ideal_apex(const Point* const* facet, const Point& v) const {
+    const Point* p[D + 1];
+    Vec<D> x[D];
+    for (int i = 0; i < D; ++i) {
+      p[i] = facet[i];
+      x[i] = facet[i]->x;
+    }
+    p[D] = &v;
+    double unused;
+    return regular_apex(mean_metric(p, D + 1, &unused), x);
+  }
+
+  const std::vector<double>& metrics() const { return metric_; }
+
+ private:
+  /// The mean metric of the k points (see the header), and its √det; the log-Euclidean mean is
+  /// taken up to a scale (determinant 1), which neither quality nor ideal_apex depends on.
+  Sym<D> mean_metric(const Point* const* p, int k, double* sqrt_det) const {
+    bool equal = true;
+    for (int i = 1; i < k && equal; ++i) equal = p[i]->m.m == p[0]->m.m;
+    if (equal) {
+      *sqrt_det = std::sqrt(spd_det(p[0]->m));
+      return p[0]->m;
+    }
+    Sym<D> s;
+    if (mean_ == MetricMean::kArithmetic) {
+      for (int i = 0; i < k; ++i) s = s + p[i]->m;
+      s = (1.0 / k) * s;
+      *sqrt_det = std::sqrt(spd_det(s));
+      return s;
+    }
+    for (int i = 0; i < k; ++i) s = s + p[i]->log;
+    *sqrt_det = 1.0;
+    return log_euclidean_shape((1.0 / k) * s);
+  }
+
+  const MetricField<D>& field_;
+  MetricMean mean_;
+  std::vector<double> metric_, log_;
+  std::vector<Index> hint_;
+};
+
+}  // namespace aniso
