@@ -147,17 +147,21 @@ bool Engine<D, Model>::stays_within_hausd(CavityT& cav) const {
 }
 
 template <int D, class Model>
-typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_collapse(Index v, Index w, CavityT& cav) {
-  Mesh& m = mesh_;
-  cav.reset(CavityKind::kCollapse);
+OpResult Engine<D, Model>::gather_edge(CavityKind kind, Index v, Index w, CavityT& cav) {
+  cav.reset(kind);
   cav.v = v;
   cav.w = w;
-  if (is_fixed(m, v)) return cav.conclude(OpResult::kRejectedBoundary);
-  m.gather_ball(v, cav.ball);
+  if (is_fixed(mesh_, v) || (kind == CavityKind::kMerge && is_fixed(mesh_, w))) return OpResult::kRejectedBoundary;
+  mesh_.gather_ball(v, cav.ball);
   for (Index c : cav.ball.cells)
-    if (m.local_index(c, w) >= 0) cav.deleted.push_back(c);
-  if (cav.deleted.empty()) return cav.conclude(OpResult::kRejectedTopology);  // not an edge
-  const OpResult b = boundary_allows(cav);
+    if (mesh_.local_index(c, w) >= 0) cav.deleted.push_back(c);
+  if (cav.deleted.empty()) return OpResult::kRejectedTopology;  // not an edge
+  return boundary_allows(cav);
+}
+
+template <int D, class Model>
+typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_collapse(Index v, Index w, CavityT& cav) {
+  const OpResult b = gather_edge(CavityKind::kCollapse, v, w, cav);
   if (b != OpResult::kApplied) return cav.conclude(b);
   // cheap rejections first (topology, validity, the lengths of the new edges), the qualities last
   if (on_boundary(v) && !link_condition_holds(cav)) return cav.conclude(OpResult::kRejectedTopology);
@@ -171,22 +175,14 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_collapse(Index v,
 template <int D, class Model>
 typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_merge(Index v, Index w, CavityT& cav) {
   Mesh& m = mesh_;
-  cav.reset(CavityKind::kMerge);
-  cav.v = v;
-  cav.w = w;
-  if (is_fixed(m, v) || is_fixed(m, w)) return cav.conclude(OpResult::kRejectedBoundary);
+  const OpResult b = gather_edge(CavityKind::kMerge, v, w, cav);
+  if (b != OpResult::kApplied) return cav.conclude(b);
   const bool vb = on_boundary(v);
   if (vb != on_boundary(w) || (vb && !rules_.feature_allows_merge(v, w))) return cav.conclude(OpResult::kRejectedBoundary);
   const Point pv = point(v), pw = point(w);
   const double s = model_.split_parameter(pv, pw, 0.5);
   const Position x = pv.x + s * (pw.x - pv.x);
-  m.gather_ball(v, cav.ball);
   m.gather_ball(w, cav.ball2);
-  for (Index c : cav.ball.cells)
-    if (m.local_index(c, w) >= 0) cav.deleted.push_back(c);
-  if (cav.deleted.empty()) return cav.conclude(OpResult::kRejectedTopology);
-  const OpResult b = boundary_allows(cav);
-  if (b != OpResult::kApplied) return cav.conclude(b);
   // validity: the cells of both balls with v or w at x (those on the edge go); a boundary facet
   // around either end must keep its line or plane
   for (int pass = 0; pass < 2; ++pass) {

@@ -167,6 +167,12 @@ class Engine {
 
  private:
   OpResult apply(CavityT& cav) { return cav.applicable() ? commit(cav) : cav.outcome; }
+  /// Starts a collapse or merge of v into w: v's ball and the cells on the edge, then
+  /// boundary_allows (its outcome; kApplied when the evaluation may go on).
+  OpResult gather_edge(CavityKind kind, Index v, Index w, CavityT& cav);
+  /// Starts a move of v: its ball, its neighbours' points (points_); the ball's worst quality,
+  /// or −1 when v is fixed.
+  double gather_move(Index v, CavityT& cav);
   void commit_split(CavityT& cav);
   void commit_collapse(CavityT& cav);
   void commit_move(CavityT& cav);

@@ -86,21 +86,27 @@ bool Engine<D, Model>::smoothing_target(SmoothGoal goal, const Ball& ball, const
 }
 
 template <int D, class Model>
-typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_smooth(Index v, SmoothGoal goal, CavityT& cav) {
-  Mesh& m = mesh_;
+double Engine<D, Model>::gather_move(Index v, CavityT& cav) {
   cav.reset(CavityKind::kMove);
   cav.v = v;
-  if (is_fixed(m, v)) return cav.conclude(OpResult::kRejectedBoundary);
-  Ball& ball = cav.ball;
-  m.gather_ball(v, ball);
-  const Point pv = point(v);
-
-  // gather the neighbours, the worst quality and the length energy
-  collect_neighbours(ball, v, verts_);
+  if (is_fixed(mesh_, v)) return -1;
+  mesh_.gather_ball(v, cav.ball);
+  collect_neighbours(cav.ball, v, verts_);
   points_.clear();
   for (Index x : verts_) points_.push_back(point(x));
-  double old_min = 1e300, old_energy = 0;
-  for (Index c : ball.cells) old_min = std::min(old_min, quality(c));
+  double q = 1e300;
+  for (Index c : cav.ball.cells) q = std::min(q, quality(c));
+  return q;
+}
+
+template <int D, class Model>
+typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_smooth(Index v, SmoothGoal goal, CavityT& cav) {
+  const double old_min = gather_move(v, cav);
+  if (old_min < 0) return cav.conclude(OpResult::kRejectedBoundary);
+  const Ball& ball = cav.ball;
+  const Point pv = point(v);
+  // the length energy, and whether every edge is near unit length
+  double old_energy = 0;
   bool in_band = true;
   for (const Point& p : points_) {
     const double l = model_.length(pv, p);
@@ -148,18 +154,10 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_smooth(Index v, S
 
 template <int D, class Model>
 typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_optimize(Index v, SmoothGoal goal, CavityT& cav) {
-  Mesh& m = mesh_;
-  cav.reset(CavityKind::kMove);
-  cav.v = v;
-  if (is_fixed(m, v)) return cav.conclude(OpResult::kRejectedBoundary);
-  Ball& ball = cav.ball;
-  m.gather_ball(v, ball);
-  collect_neighbours(ball, v, verts_);
-  points_.clear();
-  for (Index x : verts_) points_.push_back(point(x));
+  const double q0 = gather_move(v, cav);
+  if (q0 < 0) return cav.conclude(OpResult::kRejectedBoundary);
+  const Ball& ball = cav.ball;
   const Point p0 = point(v);
-  double q0 = 1e300;
-  for (Index c : ball.cells) q0 = std::min(q0, quality(c));
   auto energy = [&](const Point& p) {
     double e = 0;
     for (const Point& y : points_) e += length_deviation(model_.length(p, y));

@@ -43,6 +43,8 @@ inline bool delaunay_prefers_swap(const Vec2& x, const Vec2& y, const Vec2& z, c
 template <int D, class Model>
 typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_swap(Index a, Index b, double gain, bool for_length,
                                                                     CavityT& cav) {
+  cav.reset(CavityKind::kSwap);
+  if (!gather_shell(mesh_, a, b, cav.shell)) return cav.conclude(OpResult::kRejectedTopology);
   if constexpr (D == 2) return evaluate_swap_2d(a, b, gain, for_length, cav);
   else return evaluate_swap_3d(a, b, gain, for_length, cav);
 }
@@ -51,9 +53,7 @@ template <int D, class Model>
 typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_swap_2d(Index a, Index b, double gain, bool for_length,
                                                                        CavityT& cav) {
   Mesh& m = mesh_;
-  cav.reset(CavityKind::kSwap);
-  Shell& sh = cav.shell;
-  if (!gather_shell(m, a, b, sh)) return cav.conclude(OpResult::kRejectedTopology);
+  const Shell& sh = cav.shell;
   if (!sh.closed || sh.boundary_facets > 0) return cav.conclude(OpResult::kRejectedBoundary);
   const Index t = sh.cells[0], t2 = sh.cells[1];
   if (m.required_cell(t) || m.required_cell(t2) || m.cref[t] != m.cref[t2]) return cav.conclude(OpResult::kRejectedBoundary);
@@ -138,9 +138,7 @@ template <int D, class Model>
 typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_swap_3d(Index a, Index b, double gain, bool for_length,
                                                                        CavityT& cav) {
   Mesh& m = mesh_;
-  cav.reset(CavityKind::kSwap);
-  Shell& sh = cav.shell;
-  if (!gather_shell(m, a, b, sh)) return cav.conclude(OpResult::kRejectedTopology);
+  const Shell& sh = cav.shell;
   if (m.edges.find(a, b)) return cav.conclude(OpResult::kRejectedBoundary);  // ridge or required
   const int n = sh.size();
   const int np = static_cast<int>(sh.ring.size());  // polygon vertices
