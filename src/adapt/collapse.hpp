@@ -36,6 +36,13 @@ void Engine<D, Model>::collect_neighbours(const Ball& b, Index centre, std::vect
     vmark_gen_ = 0;
   }
   ++vmark_gen_;
+  if constexpr (D == 2) {
+    // the fan is in order: each triangle's counter-clockwise vertex, and the far end of an open fan
+    for (int k = 0; k < b.size(); ++k) out.push_back(mesh_.cell(b.cells[k])[(b.local[k] + 1) % 3]);
+    if (!b.closed) out.push_back(mesh_.cell(b.cells.back())[(b.local.back() + 2) % 3]);
+    for (Index x : out) vmark_[x] = vmark_gen_;
+    return;
+  }
   for (int k = 0; k < b.size(); ++k) {
     const Index* p = mesh_.cell(b.cells[k]);
     for (int i = 0; i <= D; ++i)

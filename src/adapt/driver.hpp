@@ -21,13 +21,14 @@ namespace phases {
 struct EdgeCandidate {
   double length;
   Index a, b;
+  Index cell;  ///< a cell that held the edge when it was collected (a hint: it may have changed)
 };
 
 /// Reusable buffers of the phases.
 template <int D, class Point>
 struct Buffers {
+  std::vector<EdgeCandidate> cand, edges;
   std::vector<std::uint64_t> keys;
-  std::vector<EdgeCandidate> cand;
   std::vector<Index> verts;
   std::vector<std::uint32_t> mark;
   Cavity<D, Point> first, second;  ///< the two directions of a collapse
@@ -45,25 +46,42 @@ inline std::uint64_t edge_key(Index a, Index b) {
 inline Index key_first(std::uint64_t k) { return static_cast<Index>(k >> 32); }
 inline Index key_second(std::uint64_t k) { return static_cast<Index>(k & 0xffffffffu); }
 
-/// The edges of the cells changed since `since` that pass `take(c)`, each once, as sorted keys.
-template <class Mesh, class Take>
-void changed_edges(const Mesh& m, std::uint32_t since, Take take, std::vector<std::uint64_t>& keys) {
+/// Calls visit(a, b, c, e) once for every edge of the cells changed since `since` that pass
+/// `take(c)`, with c a cell holding it and e its local edge. In 2D an edge is a facet, shared by
+/// two cells at most: it is taken from its lower slot when both qualify (no sort). In 3D an
+/// edge lies in any number of cells: the edges are collected, sorted and made unique (`keys`).
+template <class Mesh, class Take, class Visit>
+void for_each_changed_edge(const Mesh& m, std::uint32_t since, Take take, Visit visit, std::vector<std::uint64_t>& keys) {
   constexpr int D = Mesh::kDim;
-  keys.clear();
-  for (Index c = 0; c < m.cell_capacity(); ++c) {
-    if (!m.alive_cell(c) || !m.changed_since(c, since) || !take(c)) continue;
-    const Index* p = m.cell(c);
-    for (const auto& e : Simplex<D>::kEdge) keys.push_back(edge_key(p[e[0]], p[e[1]]));
+  if constexpr (D == 2) {
+    for (Index c = 0; c < m.cell_capacity(); ++c) {
+      if (!m.alive_cell(c) || !m.changed_since(c, since) || !take(c)) continue;
+      for (int e = 0; e < 3; ++e) {
+        const Index s = 3 * c + e, nb = m.c2c[s];
+        if (nb != kNone && nb < s && m.changed_since(slot_cell<2>(nb), since) && take(slot_cell<2>(nb))) continue;
+        visit(m.cell(c)[Simplex<2>::kEdge[e][0]], m.cell(c)[Simplex<2>::kEdge[e][1]], c, e);
+      }
+    }
+  } else {
+    keys.clear();
+    for (Index c = 0; c < m.cell_capacity(); ++c) {
+      if (!m.alive_cell(c) || !m.changed_since(c, since) || !take(c)) continue;
+      const Index* p = m.cell(c);
+      for (const auto& e : Simplex<D>::kEdge) keys.push_back(edge_key(p[e[0]], p[e[1]]));
+    }
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    for (std::uint64_t k : keys) visit(key_first(k), key_second(k), kNone, -1);
   }
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
 }
 
 /// The edges of the cells changed since `since` whose model length passes `keep`, each once
-/// (a < b), sorted by length: longest first when `longest_first`, else shortest first (ties by
-/// the vertices, so that runs are reproducible). `maybe(la, lb)` is a cheap pre-test on the two
-/// endpoint densities (the length lies between them), so that the full length is computed for
-/// candidates only.
+/// (a < b), sorted by length: longest first when `longest_first`, else shortest first (ties in
+/// the order of collection, so that runs are reproducible). `maybe(la, lb)` is a cheap pre-test
+/// on the two endpoint densities (the length lies between them), so that the full length is
+/// computed for candidates only. In 3D, where an edge is seen from every cell around it, the
+/// lengths are computed per cell and the candidates made unique afterwards: cheaper than making
+/// every edge unique first.
 template <class Engine, class Maybe, class Keep>
 void collect_edges(Engine& eng, std::uint32_t since, Maybe maybe, Keep keep, bool longest_first,
                    std::vector<EdgeCandidate>& cand) {
@@ -71,24 +89,33 @@ void collect_edges(Engine& eng, std::uint32_t since, Maybe maybe, Keep keep, boo
   const auto& m = eng.mesh();
   const auto& model = eng.model();
   cand.clear();
+  auto consider = [&](const typename Engine::Point& pa, const typename Engine::Point& pb, Index a, Index b, Index c) {
+    const auto d = pb.x - pa.x;
+    if (!maybe(model.local_length(pa, d), model.local_length(pb, d))) return;
+    const double l = model.length(pa, pb);
+    if (keep(l)) cand.push_back({l, std::min(a, b), std::max(a, b), c});
+  };
   for (Index c = 0; c < m.cell_capacity(); ++c) {
     if (!m.alive_cell(c) || !m.changed_since(c, since)) continue;
     const Index* p = m.cell(c);
     typename Engine::Point q[D + 1];
     for (int i = 0; i <= D; ++i) q[i] = eng.point(p[i]);
-    for (const auto& e : Simplex<D>::kEdge) {
-      const auto &pa = q[e[0]], &pb = q[e[1]];
-      const auto d = pb.x - pa.x;
-      if (!maybe(model.local_length(pa, d), model.local_length(pb, d))) continue;
-      const double l = model.length(pa, pb);
-      if (keep(l)) cand.push_back({l, std::min(p[e[0]], p[e[1]]), std::max(p[e[0]], p[e[1]])});
+    for (int e = 0; e < Simplex<D>::kEdges; ++e) {
+      if constexpr (D == 2) {
+        const Index s = 3 * c + e, nb = m.c2c[s];  // each facet once: from its lower slot
+        if (nb != kNone && nb < s && m.changed_since(slot_cell<2>(nb), since)) continue;
+      }
+      const int i = Simplex<D>::kEdge[e][0], j = Simplex<D>::kEdge[e][1];
+      consider(q[i], q[j], p[i], p[j], c);
     }
   }
-  auto by_pair = [](const EdgeCandidate& x, const EdgeCandidate& y) { return x.a < y.a || (x.a == y.a && x.b < y.b); };
-  std::sort(cand.begin(), cand.end(), by_pair);
-  cand.erase(std::unique(cand.begin(), cand.end(),
-                         [](const EdgeCandidate& x, const EdgeCandidate& y) { return x.a == y.a && x.b == y.b; }),
-             cand.end());
+  if constexpr (D == 3) {
+    auto by_pair = [](const EdgeCandidate& x, const EdgeCandidate& y) { return x.a < y.a || (x.a == y.a && x.b < y.b); };
+    std::sort(cand.begin(), cand.end(), by_pair);
+    cand.erase(std::unique(cand.begin(), cand.end(),
+                           [](const EdgeCandidate& x, const EdgeCandidate& y) { return x.a == y.a && x.b == y.b; }),
+               cand.end());
+  }
   std::stable_sort(cand.begin(), cand.end(), [&](const EdgeCandidate& x, const EdgeCandidate& y) {
     return longest_first ? x.length > y.length : x.length < y.length;
   });
@@ -114,16 +141,17 @@ long split_round(Engine& eng, std::uint32_t& since, OpCounts& counts, Buf& buf, 
       break;
     }
     const int pieces = c.length > opt.max_pieces_length ? 2 : std::max(2, static_cast<int>(std::lround(c.length)));
-    Index from = c.a;
+    Index from = c.a, hint = c.cell;
     for (int left = pieces; left >= 2; --left) {
       Index v = kNone;
-      const OpResult r = eng.split_edge(from, c.b, 1.0 / left, &v);
+      const OpResult r = eng.split_edge(from, c.b, 1.0 / left, &v, hint);
       if (r == OpResult::kRejectedTopology) break;  // split away by an earlier candidate
       counts.add(r);
       if (r != OpResult::kApplied) break;
       if (cut == 0 && opt.progressive_split > 0) cut = std::max(limit, opt.progressive_split * c.length);
       ++applied;
       from = v;
+      hint = eng.mesh().v2c[v];
     }
   }
   // the edges left for a later round keep their cells on the list: `since` stays
@@ -174,12 +202,12 @@ long swap_rounds(Engine& eng, std::uint32_t& since, OpCounts& counts, int max_ro
   for (int round = 0; round < max_rounds; ++round) {
     const std::uint32_t start = m.next_stamp();
     auto poor = [&](Index c) { return below > 1.0 || eng.quality(c) < below; };
-    changed_edges(m, since, poor, buf.keys);
+    buf.edges.clear();
+    for_each_changed_edge(m, since, poor, [&](Index a, Index b, Index c, int) { buf.edges.push_back({0, a, b, c}); }, buf.keys);
     long applied = 0;
-    for (std::uint64_t k : buf.keys) {
-      const Index a = key_first(k), b = key_second(k);
-      if (!m.alive_vertex(a) || !m.alive_vertex(b)) continue;
-      const OpResult r = eng.swap_edge(a, b);
+    for (const EdgeCandidate& e : buf.edges) {
+      if (!m.alive_vertex(e.a) || !m.alive_vertex(e.b)) continue;
+      const OpResult r = eng.swap_edge(e.a, e.b, e.cell);
       if (r == OpResult::kRejectedTopology) continue;  // gone, or a shell too large to try
       counts.add(r);
       applied += r == OpResult::kApplied;

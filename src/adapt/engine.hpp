@@ -111,14 +111,15 @@ class Engine {
   bool on_boundary(Index v) const { return (mesh_.vtag[v] & kTagBoundary) != 0; }
 
   // Evaluations (the mesh untouched) and their commit.
-  CavityT& evaluate_split(Index a, Index b, double fraction, CavityT& cav);
+  /// (`hint` in the split and the swaps: a cell that may hold the edge, see gather_shell.)
+  CavityT& evaluate_split(Index a, Index b, double fraction, CavityT& cav, Index hint = kNone);
   CavityT& evaluate_collapse(Index v, Index w, CavityT& cav);
   CavityT& evaluate_merge(Index v, Index w, CavityT& cav);
   /// The swap of edge ab: the best retriangulation of its shell (2D: the flip of the quad's
   /// diagonal). With `for_length`, for a short edge: every new edge in the length band and the
   /// worst quality at least `gain` × the old one (and the floor); else the worst quality must
   /// rise by `gain`.
-  CavityT& evaluate_swap(Index a, Index b, double gain, bool for_length, CavityT& cav);
+  CavityT& evaluate_swap(Index a, Index b, double gain, bool for_length, CavityT& cav, Index hint = kNone);
   /// 3D, 2 → 3: the two tetrahedra on interior face `face` of c become three around the edge
   /// joining their apexes.
   CavityT& evaluate_face_swap(Index c, int face, CavityT& cav);
@@ -127,10 +128,12 @@ class Engine {
   OpResult commit(CavityT& cav);
 
   // Shorthands: evaluate with the engine's cavity, commit when applicable.
-  OpResult split_edge(Index a, Index b, double fraction = 0.5, Index* new_vertex = nullptr);
+  OpResult split_edge(Index a, Index b, double fraction = 0.5, Index* new_vertex = nullptr, Index hint = kNone);
   OpResult collapse_edge(Index remove, Index keep) { return apply(evaluate_collapse(remove, keep, cav_)); }
   OpResult merge_edge(Index v, Index w) { return apply(evaluate_merge(v, w, cav_)); }
-  OpResult swap_edge(Index a, Index b) { return apply(evaluate_swap(a, b, opt_.swap_gain, false, cav_)); }
+  OpResult swap_edge(Index a, Index b, Index hint = kNone) {
+    return apply(evaluate_swap(a, b, opt_.swap_gain, false, cav_, hint));
+  }
   OpResult swap_short_edge(Index a, Index b, double keep) { return apply(evaluate_swap(a, b, keep, true, cav_)); }
   OpResult swap_face(Index c, int face) { return apply(evaluate_face_swap(c, face, cav_)); }
   OpResult smooth_vertex(Index v, SmoothGoal goal = SmoothGoal::kLength) { return apply(evaluate_smooth(v, goal, cav_)); }

@@ -9,11 +9,11 @@ namespace {
 /// The shell of (a, b) in a triangle mesh: the triangle found around a, and its neighbour across
 /// the edge.
 template <int A>
-bool triangle_shell(const SimplexMesh<2, A>& m, Index a, Index b, Shell& s) {
+bool triangle_shell(const SimplexMesh<2, A>& m, Index a, Index b, Shell& s, Index hint) {
   s.clear();
   s.a = a;
   s.b = b;
-  const Index t = m.find_edge(a, b);
+  const Index t = cell_of_edge(m, a, b, hint);
   if (t == kNone) return false;
   const int lc = 3 - m.local_index(t, a) - m.local_index(t, b);
   const Index slot = 3 * t + lc;
@@ -32,11 +32,11 @@ bool triangle_shell(const SimplexMesh<2, A>& m, Index a, Index b, Shell& s) {
 
 /// The shell of (a, b) in a tetrahedral mesh, by the walk around the edge from the tetrahedron
 /// found around a.
-bool tetrahedron_shell(const SimplexMesh<3, 3>& m, Index a, Index b, Shell& s) {
+bool tetrahedron_shell(const SimplexMesh<3, 3>& m, Index a, Index b, Shell& s, Index hint) {
   s.clear();
   s.a = a;
   s.b = b;
-  const Index t = m.find_edge(a, b);
+  const Index t = cell_of_edge(m, a, b, hint);
   if (t == kNone) return false;
   const int la = m.local_index(t, a), lb = m.local_index(t, b);
   int lc = -1, ld = -1;
@@ -107,10 +107,10 @@ bool tetrahedron_shell(const SimplexMesh<3, 3>& m, Index a, Index b, Shell& s) {
 }  // namespace
 
 template <>
-bool gather_shell(const SimplexMesh<2, 2>& m, Index a, Index b, Shell& s) { return triangle_shell(m, a, b, s); }
+bool gather_shell(const SimplexMesh<2, 2>& m, Index a, Index b, Shell& s, Index hint) { return triangle_shell(m, a, b, s, hint); }
 template <>
-bool gather_shell(const SimplexMesh<2, 3>& m, Index a, Index b, Shell& s) { return triangle_shell(m, a, b, s); }
+bool gather_shell(const SimplexMesh<2, 3>& m, Index a, Index b, Shell& s, Index hint) { return triangle_shell(m, a, b, s, hint); }
 template <>
-bool gather_shell(const SimplexMesh<3, 3>& m, Index a, Index b, Shell& s) { return tetrahedron_shell(m, a, b, s); }
+bool gather_shell(const SimplexMesh<3, 3>& m, Index a, Index b, Shell& s, Index hint) { return tetrahedron_shell(m, a, b, s, hint); }
 
 }  // namespace aniso

@@ -31,8 +31,16 @@ struct Shell {
 };
 
 /// Fills `shell` with the cells around edge (a, b). False when (a, b) is not an edge, or (never
-/// on a valid mesh) when the walk finds the adjacency inconsistent.
+/// on a valid mesh) when the walk finds the adjacency inconsistent. `hint`, when it is a live
+/// cell holding the edge, spares the search for one around a.
 template <int D, int A>
-bool gather_shell(const SimplexMesh<D, A>& mesh, Index a, Index b, Shell& shell);
+bool gather_shell(const SimplexMesh<D, A>& mesh, Index a, Index b, Shell& shell, Index hint = kNone);
+
+/// A cell holding edge (a, b): `hint` when it does, else one found around a (kNone: no edge).
+template <int D, int A>
+Index cell_of_edge(const SimplexMesh<D, A>& mesh, Index a, Index b, Index hint) {
+  if (hint != kNone && mesh.alive_cell(hint) && mesh.local_index(hint, a) >= 0 && mesh.local_index(hint, b) >= 0) return hint;
+  return mesh.find_edge(a, b);
+}
 
 }  // namespace aniso

@@ -201,6 +201,40 @@ void SimplexMesh<D, A>::gather_ball(Index v, Ball& ball) const {
   ball.clear();
   const Index start = v2c[v];
   ANISO_ASSERT(start != kNone);
+  if constexpr (D == 2) {
+    // Around v through the neighbours, counter-clockwise from the seed: an interior vertex
+    // comes back to it in one turn (no visit marks needed, and the fan comes out in order).
+    Index c = start;
+    int l = local_index(c, v);
+    for (;;) {
+      ball.cells.push_back(c);
+      ball.local.push_back(static_cast<std::int8_t>(l));
+      const Index nb = c2c[3 * c + (l + 1) % 3];  // the counter-clockwise neighbour
+      if (nb == kNone) break;
+      c = slot_cell<2>(nb);
+      if (c == start) return;
+      l = local_index(c, v);
+    }
+    // An open fan: the part clockwise of the seed goes in front, so that the fan runs from the
+    // boundary side at its clockwise end to the one at its counter-clockwise end.
+    ball.closed = false;
+    const size_t ccw = ball.cells.size();
+    c = start;
+    l = ball.local[0];
+    for (;;) {
+      const Index nb = c2c[3 * c + (l + 2) % 3];  // the clockwise neighbour
+      if (nb == kNone) break;
+      c = slot_cell<2>(nb);
+      l = local_index(c, v);
+      ball.cells.push_back(c);
+      ball.local.push_back(static_cast<std::int8_t>(l));
+    }
+    std::rotate(ball.cells.begin(), ball.cells.begin() + ccw, ball.cells.end());
+    std::rotate(ball.local.begin(), ball.local.begin() + ccw, ball.local.end());
+    std::reverse(ball.cells.begin(), ball.cells.begin() + (ball.cells.size() - ccw));
+    std::reverse(ball.local.begin(), ball.local.begin() + (ball.local.size() - ccw));
+    return;
+  }
   const std::uint32_t gen = next_mark();
   mark_[start] = gen;
   ball.cells.push_back(start);

@@ -48,13 +48,17 @@ inline constexpr int kNoFacet = std::numeric_limits<int>::min();
 /// Private vertex tag: the boundary surface around the vertex is planar. Not written out.
 inline constexpr std::uint8_t kTagPlanar = 64;
 
-/// The cells around a vertex and the vertex's local index in each (in no particular order).
+/// The cells around a vertex and the vertex's local index in each. In a triangle mesh they go
+/// counter-clockwise around the vertex (from the boundary side at the clockwise end when the
+/// fan is open); in a tetrahedral mesh in no particular order.
 struct Ball {
   std::vector<Index> cells;
   std::vector<std::int8_t> local;
+  bool closed = true;  ///< triangles: the fan goes all the way round (an interior vertex)
   void clear() {
     cells.clear();
     local.clear();
+    closed = true;
   }
   int size() const { return static_cast<int>(cells.size()); }
 };

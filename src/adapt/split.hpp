@@ -23,13 +23,14 @@
 namespace aniso {
 
 template <int D, class Model>
-typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_split(Index a, Index b, double fraction, CavityT& cav) {
+typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_split(Index a, Index b, double fraction, CavityT& cav,
+                                                                     Index hint) {
   Mesh& m = mesh_;
   cav.reset(CavityKind::kSplit);
   cav.v = a;
   cav.w = b;
   Shell& sh = cav.shell;
-  if (!gather_shell(m, a, b, sh)) return cav.conclude(OpResult::kRejectedTopology);
+  if (!gather_shell(m, a, b, sh, hint)) return cav.conclude(OpResult::kRejectedTopology);
   const EdgeInfo* tagged = m.edges.find(a, b);
   if (tagged && (tagged->tag & kTagRequiredEntity)) return cav.conclude(OpResult::kRejectedBoundary);
   // gather: the boundary data of the facets on the edge (those opposite neither a nor b)
@@ -136,8 +137,8 @@ void Engine<D, Model>::commit_split(CavityT& cav) {
 }
 
 template <int D, class Model>
-OpResult Engine<D, Model>::split_edge(Index a, Index b, double fraction, Index* new_vertex) {
-  CavityT& cav = evaluate_split(a, b, fraction, cav_);
+OpResult Engine<D, Model>::split_edge(Index a, Index b, double fraction, Index* new_vertex, Index hint) {
+  CavityT& cav = evaluate_split(a, b, fraction, cav_, hint);
   if (!cav.applicable()) return cav.outcome;
   const OpResult r = commit(cav);
   if (new_vertex) *new_vertex = cav.created;

@@ -42,9 +42,9 @@ inline bool delaunay_prefers_swap(const Vec2& x, const Vec2& y, const Vec2& z, c
 
 template <int D, class Model>
 typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_swap(Index a, Index b, double gain, bool for_length,
-                                                                    CavityT& cav) {
+                                                                    CavityT& cav, Index hint) {
   cav.reset(CavityKind::kSwap);
-  if (!gather_shell(mesh_, a, b, cav.shell)) return cav.conclude(OpResult::kRejectedTopology);
+  if (!gather_shell(mesh_, a, b, cav.shell, hint)) return cav.conclude(OpResult::kRejectedTopology);
   if constexpr (D == 2) return evaluate_swap_2d(a, b, gain, for_length, cav);
   else return evaluate_swap_3d(a, b, gain, for_length, cav);
 }
