@@ -22,6 +22,7 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(ZLIB REQUIRED)  # PNG pictures (src/io/png.cpp)
 
 # One static library per layer; a layer links only the layers below it
 # (core <- expr, mesh <- metric <- io, model <- adapt <- fem <- pipeline <- apps).
@@ -43,7 +44,7 @@ aniso_layer(core)
 aniso_layer(expr DEPS aniso_core)
 aniso_layer(mesh DEPS aniso_core)
 aniso_layer(metric DEPS aniso_mesh aniso_expr)
-aniso_layer(io DEPS aniso_mesh aniso_metric)
+aniso_layer(io DEPS aniso_mesh aniso_metric ZLIB::ZLIB)
 aniso_layer(model DEPS aniso_metric aniso_mesh)
 aniso_layer(adapt DEPS aniso_model)
 aniso_layer(adapt3d DEPS aniso_adapt)

@@ -2,13 +2,16 @@
 # Installs the Debian packages Aniso needs that are missing; does nothing when all are present.
 # Every dependency of the build, the tests and the demo is listed here and only here.
 #   build:    cmake, g++ (build-essential), Eigen (sparse solves, small dense algebra),
-#             CLI11 (command line), nlohmann-json (problem files, reports). Expressions are
-#             compiled by src/expr (exact derivatives), so muparser is not needed.
-#   tests:    GoogleTest/GoogleMock, python3-numpy (the independent checker in ../shared/tools)
+#             CLI11 (command line), nlohmann-json (problem files, reports), zlib (deflate and
+#             CRC-32 of the PNG pictures; stored deflate blocks made them 19-31x larger).
+#             Expressions are compiled by src/expr (exact derivatives), so muparser is not needed.
+#   tests:    GoogleTest/GoogleMock; bc (the scripts' informational timings); python3-numpy for
+#             the benchmark protocol's own checker ../shared/tools/meshcheck.py, which the CLI
+#             and acceptance scripts use for cross-checks when ../shared is beside the clone
 #   bench:    Google Benchmark (kernels); freefem++ (BAMG side by side) is installed by bench/ itself
 set -eu
 pkgs="cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev libeigen3-dev libcli11-dev \
-nlohmann-json3-dev python3-numpy bc"
+nlohmann-json3-dev zlib1g-dev python3-numpy bc"
 missing=""
 for p in $pkgs; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

@@ -1,46 +1,23 @@
-// PNG pictures of planar meshes: a small triangle rasterizer and a minimal PNG encoder.
+// PNG pictures of planar meshes: a small triangle rasterizer and a PNG encoder.
 //
-// The encoder writes the image rows (each prefixed by filter byte 0) in a zlib stream made of
-// stored (uncompressed) deflate blocks of at most 65535 bytes. That is valid PNG that every viewer
-// reads; files are about as big as the raw pixels, which is fine for pictures of ~1000 px.
+// The encoder writes the image rows, each prefixed by filter byte 0 (None), deflated by zlib
+// (compress2) into IDAT chunks, with zlib's CRC-32 on every chunk. Mesh pictures are flat areas
+// and thin lines, which deflate shrinks well without row filters: `make demo`'s mesh drawn 1000 px
+// wide takes 170 kB (3.26 MB with the stored blocks this encoder wrote before), 2000 px 400 kB
+// (12.5 MB).
+#include <zlib.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <new>
+#include <string>
 
 #include "core/error.hpp"
 #include "io/output.hpp"
 #include "io/picture_detail.hpp"
 
 namespace aniso {
-
-std::uint32_t crc32(const unsigned char* data, std::size_t n, std::uint32_t crc) {
-  std::uint32_t table[256];
-  for (std::uint32_t i = 0; i < 256; ++i) {
-    std::uint32_t c = i;
-    for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-    table[i] = c;
-  }
-  crc = ~crc;
-  for (std::size_t i = 0; i < n; ++i) crc = table[(crc ^ data[i]) & 0xFF] ^ (crc >> 8);
-  return ~crc;
-}
-
-std::uint32_t adler32(const unsigned char* data, std::size_t n, std::uint32_t adler) {
-  std::uint32_t a = adler & 0xFFFF, b = adler >> 16;
-  // 5552 bytes is the longest run whose sums cannot overflow 32 bits before the modulo.
-  while (n > 0) {
-    const std::size_t run = std::min<std::size_t>(n, 5552);
-    for (std::size_t i = 0; i < run; ++i) {
-      a += data[i];
-      b += a;
-    }
-    a %= 65521;
-    b %= 65521;
-    data += run;
-    n -= run;
-  }
-  return (b << 16) | a;
-}
 
 namespace {
 
@@ -50,31 +27,24 @@ void put_be32(std::vector<unsigned char>& out, std::uint32_t v) {
   for (int s = 24; s >= 0; s -= 8) out.push_back(static_cast<unsigned char>(v >> s));
 }
 
-void put_chunk(std::vector<unsigned char>& png, const char type[4],
-               const std::vector<unsigned char>& data) {
-  put_be32(png, static_cast<std::uint32_t>(data.size()));
+/// Appends the chunk (length, type, data[0, n), CRC-32 of type and data).
+void put_chunk(std::vector<unsigned char>& png, const char type[4], const unsigned char* data, std::size_t n) {
+  put_be32(png, static_cast<std::uint32_t>(n));
   const std::size_t start = png.size();
   png.insert(png.end(), type, type + 4);
-  png.insert(png.end(), data.begin(), data.end());
-  put_be32(png, crc32(&png[start], png.size() - start));
+  png.insert(png.end(), data, data + n);
+  const uLong crc = crc32(crc32(0L, Z_NULL, 0), &png[start], static_cast<uInt>(png.size() - start));
+  put_be32(png, static_cast<std::uint32_t>(crc));
 }
 
-/// zlib stream of stored deflate blocks holding `raw`.
-std::vector<unsigned char> zlib_stored(const std::vector<unsigned char>& raw) {
-  std::vector<unsigned char> z = {0x78, 0x01};  // deflate, 32 KiB window, check bits valid
-  std::size_t at = 0;
-  do {
-    const std::size_t len = std::min<std::size_t>(raw.size() - at, 65535);
-    const bool last = at + len == raw.size();
-    z.push_back(last ? 1 : 0);  // BFINAL, BTYPE = 00 (stored)
-    z.push_back(static_cast<unsigned char>(len & 0xFF));
-    z.push_back(static_cast<unsigned char>(len >> 8));
-    z.push_back(static_cast<unsigned char>(~len & 0xFF));
-    z.push_back(static_cast<unsigned char>((~len >> 8) & 0xFF));
-    z.insert(z.end(), raw.begin() + at, raw.begin() + at + len);
-    at += len;
-  } while (at < raw.size());
-  put_be32(z, adler32(raw.data(), raw.size()));
+/// The zlib stream (header, deflate, Adler-32) of `raw` at zlib's default level.
+std::vector<unsigned char> zlib_compress(const std::vector<unsigned char>& raw) {
+  uLongf size = compressBound(static_cast<uLong>(raw.size()));
+  std::vector<unsigned char> z(size);
+  const int rc = compress2(z.data(), &size, raw.data(), static_cast<uLong>(raw.size()), Z_DEFAULT_COMPRESSION);
+  if (rc == Z_MEM_ERROR) throw std::bad_alloc();
+  ANISO_CHECK(rc == Z_OK, "write_png_image: zlib compress2 failed with code " + std::to_string(rc));
+  z.resize(size);
   return z;
 }
 
@@ -245,9 +215,14 @@ void write_png_image(const std::string& path, const RgbImage& image) {
   put_be32(ihdr, static_cast<std::uint32_t>(image.width));
   put_be32(ihdr, static_cast<std::uint32_t>(image.height));
   ihdr.insert(ihdr.end(), {8, 2, 0, 0, 0});  // 8 bits, RGB, deflate, no filter set, no interlace
-  put_chunk(png, "IHDR", ihdr);
-  put_chunk(png, "IDAT", zlib_stored(raw));
-  put_chunk(png, "IEND", {});
+  put_chunk(png, "IHDR", ihdr.data(), ihdr.size());
+  // A chunk holds at most 2^31 - 1 bytes: a larger stream is cut into consecutive IDAT chunks,
+  // which a decoder concatenates.
+  const std::vector<unsigned char> z = zlib_compress(raw);
+  constexpr std::size_t kMaxChunk = std::size_t(1) << 30;
+  for (std::size_t at = 0; at < z.size(); at += kMaxChunk)
+    put_chunk(png, "IDAT", z.data() + at, std::min(kMaxChunk, z.size() - at));
+  put_chunk(png, "IEND", nullptr, 0);
   io_detail::OutputFile out(path);
   out.put_bytes(png.data(), png.size());
   out.commit();

@@ -60,11 +60,7 @@ struct RgbImage {
 RgbImage render_mesh_image(const Mesh& planar_mesh, const std::vector<double>& cell_value,
                            const PictureOptions& options = {});
 
-/// Encodes `image` as PNG (stored deflate blocks: larger than zlib output, exact and simple).
+/// Encodes `image` as PNG: 8-bit RGB, rows unfiltered, deflated by zlib.
 void write_png_image(const std::string& path, const RgbImage& image);
-
-/// CRC-32 (ISO 3309 / PNG) and Adler-32 (zlib) checksums.
-std::uint32_t crc32(const unsigned char* data, std::size_t n, std::uint32_t crc = 0);
-std::uint32_t adler32(const unsigned char* data, std::size_t n, std::uint32_t adler = 1);
 
 }  // namespace aniso

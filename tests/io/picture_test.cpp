@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include <zlib.h>
+
 #include "fixtures.hpp"
 #include "io/svg.hpp"
 #include "io_test_util.hpp"
@@ -17,7 +19,7 @@ using testing::read_text;
 
 bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
-// Independent bit-by-bit references for the checksums (no table).
+// An independent bit-by-bit CRC-32 (no table) to check the chunks' CRCs against.
 std::uint32_t crc32_bitwise(const unsigned char* p, std::size_t n) {
   std::uint32_t c = 0xFFFFFFFFu;
   for (std::size_t i = 0; i < n; ++i) {
@@ -26,24 +28,9 @@ std::uint32_t crc32_bitwise(const unsigned char* p, std::size_t n) {
   }
   return ~c;
 }
-std::uint32_t adler32_naive(const unsigned char* p, std::size_t n) {
-  std::uint32_t a = 1, b = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    a = (a + p[i]) % 65521;
-    b = (b + a) % 65521;
-  }
-  return (b << 16) | a;
-}
 
-const unsigned char* bytes(const char* s) { return reinterpret_cast<const unsigned char*>(s); }
-
-TEST(Checksums, KnownVectorsAndLongInput) {
-  EXPECT_EQ(crc32(bytes("123456789"), 9), 0xCBF43926u);
-  EXPECT_EQ(adler32(bytes("Wikipedia"), 9), 0x11E60398u);
-  std::vector<unsigned char> big(200003);
-  for (std::size_t i = 0; i < big.size(); ++i) big[i] = static_cast<unsigned char>(255 - i % 7);
-  EXPECT_EQ(adler32(big.data(), big.size()), adler32_naive(big.data(), big.size()));
-  EXPECT_EQ(crc32(big.data(), big.size()), crc32_bitwise(big.data(), big.size()));
+TEST(Checksums, BitwiseReferenceKnownVector) {
+  EXPECT_EQ(crc32_bitwise(reinterpret_cast<const unsigned char*>("123456789"), 9), 0xCBF43926u);
 }
 
 TEST(Colormap, EndpointsClampAndNan) {
@@ -62,11 +49,20 @@ std::uint32_t be32(const std::string& s, std::size_t at) {
          (std::uint32_t(std::uint8_t(s[at + 2])) << 8) | std::uint32_t(std::uint8_t(s[at + 3]));
 }
 
-/// Decodes a PNG made of stored deflate blocks, checking every CRC, LEN/NLEN and the Adler-32.
-RgbImage decode_stored_png(const std::string& s) {
-  RgbImage img;
+/// A decoded PNG: the image, and the size of its zlib stream.
+struct DecodedPng {
+  RgbImage image;
+  std::size_t idat_bytes = 0;
+};
+
+/// Decodes an 8-bit RGB PNG with unfiltered rows, checking the signature, every chunk's CRC
+/// (bitwise reference), the IHDR fields, and the zlib stream (zlib's uncompress checks its
+/// Adler-32).
+DecodedPng decode_png(const std::string& s) {
+  DecodedPng out;
+  RgbImage& img = out.image;
   EXPECT_EQ(s.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
-  std::string idat;
+  std::string idat, last_type;
   for (std::size_t at = 8; at < s.size();) {
     const std::uint32_t len = be32(s, at);
     const std::string type = s.substr(at + 4, 4);
@@ -77,32 +73,25 @@ RgbImage decode_stored_png(const std::string& s) {
     if (type == "IHDR") {
       img.width = static_cast<int>(be32(data, 0));
       img.height = static_cast<int>(be32(data, 4));
-      EXPECT_EQ(data.substr(8), std::string("\x08\x02\x00\x00\x00", 5));
+      EXPECT_EQ(data.substr(8), std::string("\x08\x02\x00\x00\x00", 5));  // 8 bits RGB, deflate, no interlace
     } else if (type == "IDAT") {
       idat += data;
     }
+    last_type = type;
     at += 12 + len;
   }
-  EXPECT_EQ((std::uint8_t(idat[0]) * 256 + std::uint8_t(idat[1])) % 31, 0);  // zlib check bits
-  std::string raw;
-  std::size_t at = 2;
-  for (bool last = false; !last;) {
-    last = idat[at] & 1;
-    EXPECT_EQ(idat[at] & 6, 0);  // stored block
-    const unsigned len = std::uint8_t(idat[at + 1]) | (std::uint8_t(idat[at + 2]) << 8);
-    const unsigned nlen = std::uint8_t(idat[at + 3]) | (std::uint8_t(idat[at + 4]) << 8);
-    EXPECT_EQ(len ^ 0xFFFFu, nlen);
-    raw += idat.substr(at + 5, len);
-    at += 5 + len;
-  }
-  EXPECT_EQ(be32(idat, at), adler32_naive(bytes(raw.c_str()), raw.size()));
+  EXPECT_EQ(last_type, "IEND");
+  out.idat_bytes = idat.size();
   const std::size_t stride = static_cast<std::size_t>(img.width) * 3 + 1;
-  EXPECT_EQ(raw.size(), stride * img.height);
-  for (int y = 0; y < img.height; ++y) {
-    EXPECT_EQ(raw[y * stride], 0);
+  std::vector<unsigned char> raw(stride * img.height + 1);  // one spare byte: a longer stream fails
+  uLongf raw_size = raw.size();
+  EXPECT_EQ(uncompress(raw.data(), &raw_size, reinterpret_cast<const Bytef*>(idat.data()), idat.size()), Z_OK);
+  EXPECT_EQ(raw_size, stride * img.height);
+  for (int y = 0; y < img.height && raw_size == stride * img.height; ++y) {
+    EXPECT_EQ(raw[y * stride], 0);  // filter None
     img.rgb.insert(img.rgb.end(), raw.begin() + y * stride + 1, raw.begin() + (y + 1) * stride);
   }
-  return img;
+  return out;
 }
 
 TEST(Png, DecodesToTheRenderedRasterWithColoursAtCentroids) {
@@ -110,13 +99,17 @@ TEST(Png, DecodesToTheRenderedRasterWithColoursAtCentroids) {
   const Mesh m = square_grid(1, 1);
   const std::vector<double> q = {0.0, 1.0};
   PictureOptions o;
-  o.width = 300;  // raw image > 65535 bytes: several stored blocks
+  o.width = 300;
   write_png(dir + "/a.png", m, q, o);
-  const RgbImage img = decode_stored_png(read_text(dir + "/a.png"));
+  const DecodedPng png = decode_png(read_text(dir + "/a.png"));
+  const RgbImage& img = png.image;
   const RgbImage ref = render_mesh_image(m, q, o);
   EXPECT_EQ(img.width, ref.width);
   EXPECT_EQ(img.height, ref.height);
   EXPECT_EQ(img.rgb, ref.rgb);
+  // Compressed: two flat triangles and a few lines deflate to under 2% of the 330 kB of pixels
+  // (stored blocks, as the encoder wrote before zlib, took 100%).
+  EXPECT_LT(png.idat_bytes, ref.rgb.size() / 50) << png.idat_bytes;
   EXPECT_EQ(img.width, 300 + 20 + 45);  // margins and colour bar
   for (Index t = 0; t < 2; ++t) {
     double cx = 0, cy = 0;
