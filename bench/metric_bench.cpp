@@ -8,11 +8,13 @@
 #include <random>
 #include <vector>
 
+#include "mesh/generate.hpp"
 #include "metric/eigen.hpp"
 #include "metric/interpolate.hpp"
 #include "metric/intersect.hpp"
 #include "metric/length.hpp"
 #include "metric/quality.hpp"
+#include "metric/recovery.hpp"
 #include "metric/spd.hpp"
 
 namespace aniso {
@@ -179,6 +181,24 @@ void BM_Quality3D(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Quality3D)->Name("quality/3d");
+
+/// Derivative recovery (value, gradient and Hessian at every vertex) of a smooth field on a grid
+/// of about 100k vertices: 316² in 2D, 46³ in 3D (574k tetrahedra). Args: dimension, method
+/// (0 least squares, 1 double L2). Items = vertices.
+void BM_Recovery(benchmark::State& state) {
+  const int dim = static_cast<int>(state.range(0));
+  const Mesh m = dim == 2 ? square_grid(316, 316) : cube_grid(46, 46, 46);
+  std::vector<double> u(static_cast<std::size_t>(m.n_vertices()));
+  for (Index v = 0; v < m.n_vertices(); ++v) {
+    const double* p = m.point(v);
+    u[v] = std::sin(2 * p[0]) * std::cos(3 * p[1]) * (dim == 3 ? std::exp(p[2]) : 1.0);
+  }
+  RecoveryOptions o;
+  o.method = state.range(1) == 0 ? RecoveryMethod::kLeastSquares : RecoveryMethod::kDoubleL2;
+  for (auto _ : state) benchmark::DoNotOptimize(recover_derivatives(m, u, o).hessian.data());
+  state.SetItemsProcessed(state.iterations() * m.n_vertices());
+}
+BENCHMARK(BM_Recovery)->Args({2, 0})->Args({2, 1})->Args({3, 0})->Args({3, 1})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace aniso

@@ -260,6 +260,32 @@ TEST(ExprDerivatives, ValueOfEvalEqualsValueBitForBit) {
   }
 }
 
+TEST(ExprDerivatives, ValueOfEvalEqualsValueBitForBitWhenZIsRead) {
+  // Reads z, so eval() runs the 3-coordinate forward mode (10 doubles per stack entry).
+  const Expression e = Expression::parse("tanh(60*x)-tanh(60*(x-y)-30) + sin(x*y*z)");
+  ASSERT_TRUE(e.depends_on(2));
+  for (int i = 0; i < 20000; ++i) {
+    const double p[3] = {(i % 997) / 997.0, (i % 991) / 991.0, (i % 983) / 983.0};
+    ASSERT_EQ(e.eval(p).value, e.value(p)) << i;
+  }
+}
+
+TEST(ExprValues, F2AgreesWithCompiledCxxAtManyPoints) {
+  // The expression of bench/expr_bench.cpp against the same formula compiled by C++: the bytecode
+  // does the same operations (60*(x-y)-30 is not refolded), so it agrees to round-off.
+  const Expression e = Expression::parse("tanh(60*x)-tanh(60*(x-y)-30)");
+  double sum = 0, sum_native = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double p[2] = {(i % 997) / 997.0, (i % 991) / 991.0};
+    const double native = std::tanh(60 * p[0]) - std::tanh(60 * (p[0] - p[1]) - 30);
+    const double v = e.value(p, 2);
+    ASSERT_NEAR(v, native, 4e-16) << p[0] << " " << p[1];
+    sum += v;
+    sum_native += native;
+  }
+  EXPECT_DOUBLE_EQ(sum, sum_native);
+}
+
 TEST(ExprThreads, ConcurrentEvaluationsOfOneExpressionAgree) {
   const Expression e = Expression::parse("tanh(60*x)-tanh(60*(x-y)-30) + x^2*z");
   const int n = 20000, nt = 4;

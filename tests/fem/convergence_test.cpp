@@ -85,7 +85,7 @@ TEST(ManufacturedSources, HandWrittenRightHandSidesMatchTheExactDerivatives) {
 
 struct Level {
   int n;
-  double l2, h1, assemble_s, solve_s;
+  double l2, h1;
 };
 
 std::vector<Level> refine_2d(const Problem& base, const Expression& exact, const std::vector<int>& ns) {
@@ -94,7 +94,7 @@ std::vector<Level> refine_2d(const Problem& base, const Expression& exact, const
     const Mesh m = square_grid(n, n);
     const Solution s = solve_p1(m, base);
     const ErrorNorms e = p1_error(m, s.u, exact);
-    out.push_back({n, e.l2, e.h1_semi, s.assemble_s, s.solve_s});
+    out.push_back({n, e.l2, e.h1_semi});
   }
   return out;
 }
@@ -110,7 +110,7 @@ void expect_rates(const std::string& name, const std::vector<Level>& lv, double 
       EXPECT_NEAR(r2, l2_order, 0.1) << name << " L2 rate " << lv[i - 1].n << " -> " << lv[i].n;
       EXPECT_NEAR(r1, h1_order, 0.1) << name << " H1 rate " << lv[i - 1].n << " -> " << lv[i].n;
     }
-    std::printf("  (assemble %.3f s, solve %.3f s)\n", lv[i].assemble_s, lv[i].solve_s);
+    std::printf("\n");  // times: bench/fem_bench.cpp (BM_Assemble, BM_Solve)
   }
 }
 
@@ -163,7 +163,7 @@ TEST(Convergence, TetrahedraDirichlet) {
     const Mesh m = cube_grid(n, n, n);
     const Solution s = solve_p1(m, p);
     const ErrorNorms e = p1_error(m, s.u, exact);
-    lv.push_back({n, e.l2, e.h1_semi, s.assemble_s, s.solve_s});
+    lv.push_back({n, e.l2, e.h1_semi});
   }
   // The coarsest pair is pre-asymptotic in 3D (n = 4 has 27 interior vertices): the rate 8 -> 16
   // only. (n = 32 passes too, L2 1.989 and H1 0.995, but SparseLU takes 13 s on its 30k unknowns.)

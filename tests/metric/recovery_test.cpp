@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "core/timer.hpp"
 #include "mesh/check.hpp"
 #include "mesh/generate.hpp"
 
@@ -305,28 +304,6 @@ TEST(RecoveryConvergence, LeastSquaresAndDoubleL2Structured3D) {
     EXPECT_GT(rate(e[1].max_deep, e[2].max_deep), 1.8) << name;
     EXPECT_GT(rate(e[1].max_all, e[2].max_all), 0.9) << name;
     EXPECT_GT(rate(e[1].rms_all, e[2].rms_all), 1.2) << name;
-  }
-}
-
-TEST(RecoverySpeed, ReportsTimeFor100kVertices) {
-  const Mesh m2 = square_grid(316, 316);
-  const std::vector<double> u2 = sample(m2, smooth2);
-  const Mesh m3 = cube_grid(46, 46, 46);
-  const std::vector<double> u3 = sample(m3, smooth3);
-  for (RecoveryMethod method : {RecoveryMethod::kLeastSquares, RecoveryMethod::kDoubleL2}) {
-    RecoveryOptions o;
-    o.method = method;
-    Stopwatch w;
-    const RecoveredDerivatives r2 = recover_derivatives(m2, u2, o);
-    const double t2 = w.seconds();
-    w.restart();
-    const RecoveredDerivatives r3 = recover_derivatives(m3, u3, o);
-    const double t3 = w.seconds();
-    std::printf("[ speed    ] %s: 2D %d vertices %.3f s, 3D %d vertices (%d tets) %.3f s\n",
-                method == RecoveryMethod::kLeastSquares ? "least squares" : "double L2", m2.n_vertices(), t2,
-                m3.n_vertices(), m3.n_tetrahedra(), t3);
-    EXPECT_EQ(r2.hessian.size(), 3u * m2.n_vertices());
-    EXPECT_EQ(r3.hessian.size(), 6u * m3.n_vertices());
   }
 }
 
