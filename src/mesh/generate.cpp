@@ -8,6 +8,14 @@
 
 namespace aniso {
 
+namespace {
+/// Coordinate i of the n + 1 evenly spaced values from a to b, rounded as numpy.linspace rounds
+/// them (a + i·((b − a)/n), b itself at i = n), so that the grids are those of
+/// ../shared/tools/gen.py bit for bit (i/n, correctly rounded, differs in the last bit for about
+/// half of the points of a 20x20 grid, and adaptation runs from the two differ).
+double grid_coordinate(double a, double b, int i, int n) { return i == n ? b : a + i * ((b - a) / n); }
+}  // namespace
+
 Mesh square_grid(int nx, int ny, double x0, double y0, double x1, double y1) {
   ANISO_CHECK(nx >= 1 && ny >= 1, "square_grid needs at least one square");
   Mesh m;
@@ -15,7 +23,7 @@ Mesh square_grid(int nx, int ny, double x0, double y0, double x1, double y1) {
   auto id = [&](int i, int j) { return static_cast<Index>(i * (ny + 1) + j); };
   for (int i = 0; i <= nx; ++i)
     for (int j = 0; j <= ny; ++j) {
-      const double p[2] = {x0 + (x1 - x0) * i / nx, y0 + (y1 - y0) * j / ny};
+      const double p[2] = {grid_coordinate(x0, x1, i, nx), grid_coordinate(y0, y1, j, ny)};
       m.add_vertex(p);
     }
   for (int i = 0; i < nx; ++i)
@@ -24,10 +32,13 @@ Mesh square_grid(int nx, int ny, double x0, double y0, double x1, double y1) {
       m.add_triangle(a, b, c);
       m.add_triangle(a, c, d);
     }
-  for (int i = 0; i < nx; ++i) m.add_edge(id(i, 0), id(i + 1, 0), 1);
-  for (int j = 0; j < ny; ++j) m.add_edge(id(nx, j), id(nx, j + 1), 2);
-  for (int i = 0; i < nx; ++i) m.add_edge(id(i + 1, ny), id(i, ny), 3);
-  for (int j = 0; j < ny; ++j) m.add_edge(id(0, j + 1), id(0, j), 4);
+  // gen.py's order: the k-th edge of the bottom, right, top and left sides, k = 0, 1, ...
+  for (int k = 0; k < std::max(nx, ny); ++k) {
+    if (k < nx) m.add_edge(id(k, 0), id(k + 1, 0), 1);
+    if (k < ny) m.add_edge(id(nx, k), id(nx, k + 1), 2);
+    if (k < nx) m.add_edge(id(k + 1, ny), id(k, ny), 3);
+    if (k < ny) m.add_edge(id(0, k + 1), id(0, k), 4);
+  }
   for (Index c : {id(0, 0), id(nx, 0), id(nx, ny), id(0, ny)})
     m.vertex_tags[c] |= kTagCorner | kTagBoundary;
   for (Index e = 0; e < m.n_edges(); ++e)
@@ -48,7 +59,7 @@ Mesh cube_grid(int nx, int ny, int nz, const double* lo_in, const double* hi_in)
       for (int k = 0; k <= nz; ++k) {
         const int ijk[3] = {i, j, k};
         double p[3];
-        for (int a = 0; a < 3; ++a) p[a] = lo[a] + (hi[a] - lo[a]) * ijk[a] / n[a];
+        for (int a = 0; a < 3; ++a) p[a] = grid_coordinate(lo[a], hi[a], ijk[a], n[a]);
         m.add_vertex(p);
       }
   // Kuhn triangulation: each tetrahedron follows a monotone path of unit steps from the cube's

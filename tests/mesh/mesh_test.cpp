@@ -9,6 +9,7 @@
 #include "mesh/check.hpp"
 #include "mesh/generate.hpp"
 #include "mesh/locate.hpp"
+#include "mesh/measure.hpp"
 
 namespace aniso {
 namespace {
@@ -27,6 +28,26 @@ TEST(SquareGrid, CountsAndRefs) {
   EXPECT_TRUE(check_mesh(m).ok()) << check_mesh(m).summary();
 }
 
+TEST(SquareGrid, IsTheGridOfGenPyBitForBit) {
+  // ../shared/tools/gen.py: numpy.linspace coordinates i·(1/n), not i/n, and the boundary edges
+  // side after side for each k; runs from the two grids differ, so the benchmark protocol run by
+  // aniso generate must start from the same doubles.
+  const Mesh m = square_grid(20, 20);
+  EXPECT_EQ(m.point(3)[1], 3 * (1.0 / 20));  // 0.15000000000000002
+  EXPECT_NE(m.point(3)[1], 3 / 20.0);
+  EXPECT_EQ(m.point(21 * 20)[0], 1.0);        // the last one is the end itself
+  EXPECT_EQ(m.point(21 * 20 + 20)[1], 1.0);
+  const int first_edges[8][3] = {{0, 21, 1}, {420, 421, 2}, {41, 20, 3}, {1, 0, 4},
+                                 {21, 42, 1}, {421, 422, 2}, {62, 41, 3}, {2, 1, 4}};
+  for (int e = 0; e < 8; ++e) {
+    EXPECT_EQ(m.edges[2 * e], first_edges[e][0]) << e;
+    EXPECT_EQ(m.edges[2 * e + 1], first_edges[e][1]) << e;
+    EXPECT_EQ(m.edge_ref[e], first_edges[e][2]) << e;
+  }
+  const Mesh c = cube_grid(10, 10, 10);
+  EXPECT_EQ(c.point(3)[2], 3 * (1.0 / 10));
+}
+
 TEST(CubeGrid, CountsRefsAndValidity) {
   const Mesh m = cube_grid(3, 3, 3);
   EXPECT_EQ(m.n_vertices(), 64);
@@ -36,6 +57,19 @@ TEST(CubeGrid, CountsRefsAndValidity) {
   for (int r : m.triangle_ref) ++per_ref[r];
   for (int r = 1; r <= 6; ++r) EXPECT_EQ(per_ref[r], 18);
   EXPECT_TRUE(check_mesh(m).ok()) << check_mesh(m).summary();
+}
+
+TEST(Measure, TetrahedraFillTheBoxOfACubeGrid) {
+  // a 3 x 2 x 1 box in 6 x 4 x 2 cubes of 6 Kuhn tetrahedra, each 1/48 of a cube of volume 1/8
+  const double lo[3] = {0, 0, 0}, hi[3] = {3, 2, 1};
+  const Mesh m = cube_grid(6, 4, 2, lo, hi);
+  EXPECT_NEAR(tetrahedron_volume(m, 0), 0.125 / 6, 1e-15);
+  EXPECT_NEAR(tetrahedra_volume(m), 6.0, 1e-13);
+  // the volume is unsigned: an inverted tetrahedron counts its size
+  Mesh flipped = m;
+  std::swap(flipped.tetrahedra[0], flipped.tetrahedra[1]);
+  EXPECT_EQ(tetrahedron_volume(flipped, 0), tetrahedron_volume(m, 0));
+  EXPECT_NEAR(planar_area(square_grid(4, 2, 0.0, 0.0, 2.0, 1.0)), 2.0, 1e-15);
 }
 
 TEST(Adjacency, TwoTrianglesShareTheDiagonal) {
