@@ -1,6 +1,6 @@
 #pragma once
-/// The 3D branch of `aniso adapt` and `aniso stats` (tetrahedral meshes), called by
-/// cmd_adapt.cpp and cmd_stats.cpp once the input is read.
+/// The 3D branch of `aniso adapt` (tetrahedral meshes), called by cmd_adapt.cpp once the input
+/// is read.
 #include <string>
 #include <vector>
 
@@ -26,8 +26,5 @@ struct VolumeOutputs {
 int run_adapt_volume(const Mesh& in, std::vector<double> metric, const std::string& metric_source,
                      const AdaptMeshOptions& options, const VolumeOutputs& out, double read_seconds,
                      const Stopwatch& total);
-
-/// `aniso stats` of a tetrahedral mesh: the summary text or JSON.
-std::string stats_volume(const Mesh& mesh, const std::vector<double>& metric, const std::string& title, bool json);
 
 }  // namespace aniso::cli

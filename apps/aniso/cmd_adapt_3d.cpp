@@ -1,4 +1,4 @@
-// The 3D branch of aniso adapt / aniso stats: tetrahedral meshes through adapt_volume.
+// The 3D branch of aniso adapt: tetrahedral meshes through adapt_volume.
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
@@ -45,11 +45,6 @@ int run_adapt_volume(const Mesh& in, std::vector<double> metric, const std::stri
     return kUnmet;
   }
   return kDone;
-}
-
-std::string stats_volume(const Mesh& mesh, const std::vector<double>& metric, const std::string& title, bool json) {
-  const MeshSummary s = summarize_volume(mesh, metric);
-  return json ? s.json() + "\n" : s.text(title);
 }
 
 }  // namespace aniso::cli

@@ -1,10 +1,17 @@
-// aniso stats: the adaptation summary for an existing mesh and metric.
+// aniso stats: the adaptation summary for an existing mesh and metric, with what a checker of
+// the benchmark protocol also reports: the area or volume covered, and the metric's complexity
+// C = ∫√det M with the element count a unit mesh of it has (elements / that = the protocol's
+// "elements over target").
 #include <cstdio>
 
+#include <nlohmann/json.hpp>
+
 #include "adapt/adapt_mesh.hpp"
-#include "adapt_3d_cli.hpp"
+#include "adapt3d/adapt_volume.hpp"
 #include "cli.hpp"
 #include "core/error.hpp"
+#include "mesh/measure.hpp"
+#include "metric/complexity.hpp"
 #include "report.hpp"
 
 namespace aniso::cli {
@@ -22,24 +29,36 @@ int run_stats(const StatsArgs& a) {
   log.verbosity = a.verbose;
   const Mesh mesh = load_mesh(a.input, log);
   const std::vector<double> metric = load_metric(mesh, a.input, a.metric, a.h, log, nullptr);
-  if (mesh.dim == 3 && mesh.n_tetrahedra() > 0) {  // tetrahedra (cmd_adapt_3d.cpp)
-    std::printf("%s", stats_volume(mesh, metric, a.input, a.json).c_str());
-    return kDone;
-  }
-  if (mesh.dim != 2)
+  const bool volume = mesh.dim == 3 && mesh.n_tetrahedra() > 0;
+  if (!volume && mesh.dim != 2)
     throw InputError(a.input, 0, "stats need a planar triangle mesh or a tetrahedral mesh");
-  const MeshSummary s = summarize_planar(mesh, metric);
-  if (a.json)
-    std::printf("%s\n", s.json().c_str());
-  else
+  // Both summaries first validate the mesh (check_mesh: exact orientation, at most two cells
+  // per facet): an inverted, degenerate or non-manifold mesh is refused with exit 2.
+  const MeshSummary s = volume ? summarize_volume(mesh, metric) : summarize_planar(mesh, metric);
+  const int d = volume ? 3 : 2;
+  const double measure = volume ? tetrahedra_volume(mesh) : planar_area(mesh);
+  const double complexity = metric_complexity(mesh, metric);
+  const double expected = expected_element_count(d, complexity);
+  if (a.json) {
+    nlohmann::json j = summary_json(s);
+    j["measure"] = measure;
+    j["complexity"] = complexity;
+    j["expected_elements"] = expected;
+    j["elements_over_expected"] = s.elements / expected;
+    std::printf("%s\n", j.dump().c_str());
+  } else {
     std::printf("%s", s.text(a.input).c_str());
+    std::printf("  %-12s %.12g\n", volume ? "volume" : "area", measure);
+    std::printf("  complexity   %.6g: a unit mesh has about %.0f elements (this one %.3f x that)\n", complexity,
+                expected, s.elements / expected);
+  }
   return kDone;
 }
 }  // namespace
 
 Command add_stats(CLI::App& root) {
   auto args = std::make_shared<StatsArgs>();
-  CLI::App* app = root.add_subcommand("stats", "edge lengths and quality of a mesh in a metric");
+  CLI::App* app = root.add_subcommand("stats", "edge lengths and quality of a mesh in a metric, its measure, the metric's complexity");
   app->add_option("input", args->input, "mesh (.mesh, .meshb, .msh)")->required();
   app->add_option("--metric", args->metric, "metric at the vertices (default: IN.solb, then IN.sol)");
   app->add_option("--hmax", args->h, "measure against the isotropic size H when there is no metric");
