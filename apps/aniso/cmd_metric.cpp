@@ -1,5 +1,5 @@
 // aniso metric: a metric field from a function, a P1 field, the mesh itself (natural), a level set
-// (interface), or by intersecting two metrics.
+// (interface), closed-form sizes or tensor entries (analytic), or by intersecting two metrics.
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "expr/expr.hpp"
 #include "io/mesh_io.hpp"
+#include "metric/analytic_metric.hpp"
 #include "metric/clip.hpp"
 #include "metric/complexity.hpp"
 #include "metric/interface_metric.hpp"
@@ -107,6 +108,8 @@ struct MetricArgs {
   std::string input, output, field, function, interface_field;
   bool natural = false;
   std::vector<std::string> intersect, background;
+  std::vector<std::string> sizes, axes, tensor;
+  std::string angle;
   double layers = 0, width = 0;
   HessianCliArgs h;
   int verbose = 1;
@@ -208,6 +211,22 @@ std::vector<double> interface_mode(const Mesh& mesh, const MetricArgs& a, const 
   return interface_metric(mesh, read_scalar_field(mesh, a.interface_field, log), m0, io, recovery_options(a.h));
 }
 
+/// --sizes H1 H2 [H3] [--angle θ | --axes ...] or --tensor m11 m12 m22 [m13 m23 m33]: expressions
+/// evaluated at the vertices (metric/analytic_metric.hpp).
+std::vector<double> analytic_mode(const Mesh& mesh, const MetricArgs& a) {
+  auto parse_all = [](const std::vector<std::string>& texts, const char* option) {
+    std::vector<Expression> out;
+    for (const std::string& t : texts) out.push_back(parse_function_option(t, option));
+    return out;
+  };
+  AnalyticMetric spec;
+  spec.sizes = parse_all(a.sizes, "--sizes");
+  spec.directions = parse_all(a.axes, "--axes");
+  spec.tensor = parse_all(a.tensor, "--tensor");
+  if (!a.angle.empty()) spec.angle.push_back(parse_function_option(a.angle, "--angle"));
+  return analytic_metric_field(mesh, spec);
+}
+
 std::vector<double> intersect_mode(const Mesh& mesh, const MetricArgs& a, const Log& log) {
   const std::vector<double> m1 = load_metric(mesh, a.input, a.intersect[0], HUGE_VAL, log, nullptr);
   const std::vector<double> m2 = load_metric(mesh, a.input, a.intersect[1], HUGE_VAL, log, nullptr);
@@ -220,10 +239,14 @@ int run_metric(MetricArgs& a) {
   Log log;
   log.verbosity = a.verbose;
   const bool interface_mode_on = a.interface_opt->count() > 0;
+  const bool analytic = !a.sizes.empty() || !a.tensor.empty();
   const int modes = (!a.field.empty() || (!a.function.empty() && !interface_mode_on)) + a.natural + interface_mode_on +
-                    !a.intersect.empty();
+                    !a.intersect.empty() + analytic;
+  if (!analytic && (!a.angle.empty() || !a.axes.empty()))
+    throw InputError(a.angle.empty() ? "--axes" : "--angle", 0, "sets the axes of --sizes, which is missing");
   if (modes != 1)
-    throw InputError("aniso metric", 0, "give exactly one of --function/--field (Hessian), --natural, --interface, --intersect");
+    throw InputError("aniso metric", 0,
+                     "give exactly one of --function/--field (Hessian), --natural, --interface, --sizes/--tensor, --intersect");
   if (!a.field.empty() && !a.function.empty()) throw InputError("--field", 0, "give --field or --function, not both");
   const std::string ext = a.output.size() > 4 ? a.output.substr(a.output.find_last_of('.') + 1) : "";
   if (ext != "sol" && ext != "solb") throw InputError(a.output, 0, "the output metric must be a .sol or .solb file");
@@ -247,10 +270,13 @@ int run_metric(MetricArgs& a) {
   } else if (!a.intersect.empty()) {
     m = intersect_mode(mesh, a, log);
     note = "intersection";
+  } else if (analytic) {
+    m = analytic_mode(mesh, a);
+    note = "analytic metric";
   } else {
     m = hessian_mode(mesh, a, log, &unmet, &note);
   }
-  if (a.natural || interface_mode_on || !a.intersect.empty()) {
+  if (a.natural || interface_mode_on || !a.intersect.empty() || analytic) {
     // The Hessian mode bounds its own sizes; the others take --hmin/--hmax/--anisomax as given.
     ClipOptions clip;
     clip.hmin = a.h.hmin;
@@ -277,7 +303,7 @@ int run_metric(MetricArgs& a) {
 
 Command add_metric(CLI::App& root) {
   auto a = std::make_shared<MetricArgs>();
-  CLI::App* app = root.add_subcommand("metric", "a metric field from a function, a field, the mesh, a level set, or two metrics");
+  CLI::App* app = root.add_subcommand("metric", "a metric field from a function, a field, the mesh, a level set, closed-form sizes or tensor, or two metrics");
   app->add_option("input", a->input, "mesh (.mesh, .meshb, .msh)")->required();
   app->add_option("-o,--output", a->output, "output metric (.sol, .solb)")->required();
   app->add_option("--function", a->function, "expression of x, y (z): its Hessian metric, or the level set of --interface");
@@ -290,6 +316,22 @@ Command add_metric(CLI::App& root) {
       ->expected(1, 2)
       ->allow_extra_args(false);
   app->add_option("--intersect", a->intersect, "two metrics A.sol B.sol to intersect")->expected(2)->allow_extra_args(false);
+  app->add_option("--sizes", a->sizes,
+                  "H1 H2 [H3]: sizes (lengths) along the axes, expressions of x, y (z); the axes are x, y, z unless "
+                  "--angle or --axes turns them")
+      ->expected(2, 3)
+      ->allow_extra_args(false);
+  app->add_option("--angle", a->angle,
+                  "with --sizes: angle THETA in radians (an expression): H1 along (cos THETA, sin THETA), H2 across; "
+                  "in 3D both turned about z, H3 along z");
+  app->add_option("--axes", a->axes,
+                  "with --sizes: H1's direction U1x U1y (2D; H2 across), or U1x U1y U1z U2x U2y U2z (3D; U2 is made "
+                  "normal to U1, H3 along U1 x U2); expressions, any length")
+      ->expected(2, 6)
+      ->allow_extra_args(false);
+  app->add_option("--tensor", a->tensor, "the tensor itself: m11 m12 m22 (2D) or m11 m12 m22 m13 m23 m33 (3D), expressions")
+      ->expected(3, 6)
+      ->allow_extra_args(false);
   add_hessian_options(app, a->h, true);
   app->add_option("-v,--verbose", a->verbose, "verbosity: -1 quiet, 1 summary (default)");
   return {app, [a] { return run_metric(*a); }};
