@@ -5,7 +5,7 @@
 # `aniso stats` on the result agreeing with the adapt summary.
 source "$(dirname "$0")/lib/common.sh"
 
-$PY "$TOOLS/gen.py" linear-3d 5 "$W/in" || exit 1
+case_start linear-3d 5 "$W/in" || { echo "start mesh and metric failed"; exit 1; }
 
 # MMG spellings, unchanged
 "$ANISO" adapt "$W/in.mesh" -sol "$W/in.sol" -out "$W/out.mesh" -hgrad -1 -hausd 0.01 -v -1 >"$W/log" 2>&1
@@ -17,7 +17,6 @@ if [ -s "$W/out.sol" ]; then
   # 3D tensor solution: Dimension 3, type 3 (symmetric tensor), one per vertex
   $PY - "$W/out.mesh" "$W/out.sol" <<'EOF' && ok "out.sol: one 3D tensor per vertex" || fail "out.sol layout"
 import sys
-sys.path.insert(0, sys.argv[0].rsplit('/', 1)[0])
 mesh = open(sys.argv[1]).read().split()
 nv = int(mesh[mesh.index("Vertices") + 1])
 sol = open(sys.argv[2]).read().split()

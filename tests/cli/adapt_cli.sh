@@ -2,7 +2,7 @@
 # aniso adapt / stats / convert / render from the command line: MMG spellings, default metric
 # lookup, outputs, JSON, exit codes.
 source "$(dirname "$0")/lib.sh"
-$PY "$SHARED/tools/gen.py" linear-2d 20 "$W/in" || { echo "gen.py failed"; exit 1; }
+case_start linear-2d 20 "$W/in" || { echo "start mesh and metric failed"; exit 1; }
 cp "$W/in.mesh" "$W/in.mesh.orig"
 
 # MMG's command line, unchanged but for the program name
@@ -21,10 +21,34 @@ expect_rc 0 "--json" "$ANISO" adapt "$W/in.mesh" --metric "$W/in.sol" -o "$W/j.m
 $PY -c "import json,sys; d=json.load(open('$W/out')); assert d['after']['length']['in_band'] > 0.9, d['after']; assert 'seconds' in d" \
   && pass "JSON parses with the in-band share" || fail "JSON output: $(head -c 300 "$W/out")"
 
-# stats of the output agree with the checker on elements (exact) and in-band share (close)
-$PY "$SHARED/tools/gen.py" --resample linear-2d "$W/out.mesh" "$W/res.sol"
+# stats: the summary, the area and the metric's complexity (the target of the benchmark protocol)
+case_resample linear-2d "$W/out.mesh" "$W/res.sol" || fail "re-sampling the metric"
 expect_rc 0 "stats --json" "$ANISO" stats "$W/out.mesh" --metric "$W/res.sol" --json
-$PY - "$W/out" "$SHARED/tools" "$W/out.mesh" <<'PYEOF' && pass "stats agree with meshcheck.py" || fail "stats disagree with meshcheck.py"
+cp "$W/out" "$W/stats.json"
+"$ANISO" metric "$W/out.mesh" "${CASE_METRIC[@]}" -o "$W/res2.sol" >"$W/metric.out" 2>&1 || fail "aniso metric: $(cat "$W/metric.out")"
+$PY - "$W/stats.json" "$W/metric.out" <<'PYEOF' && pass "stats: area 1, complexity as aniso metric prints it, elements over it" || fail "stats figures: $(head -c 400 "$W/stats.json")"
+import json, re, sys
+r = json.load(open(sys.argv[1]))
+printed = re.search(r"complexity ([0-9.e+]+) \(about ([0-9]+) elements\)", open(sys.argv[2]).read())
+assert abs(r["measure"] - 1) < 1e-12, r["measure"]
+assert abs(r["complexity"] / float(printed.group(1)) - 1) < 1e-5, (r["complexity"], printed.group(0))
+assert abs(r["expected_elements"] - 4 / 3 ** 0.5 * r["complexity"]) < 1e-9 * r["expected_elements"]
+assert abs(r["elements_over_expected"] - r["elements"] / r["expected_elements"]) < 1e-12
+# linear-2d's closed form: (4/sqrt3) * 10 ln(100) / 0.099 = 1074.3 triangles; the adapted mesh
+# resolves the layer, so the vertex metrics' complexity is within 1% of it
+assert abs(r["expected_elements"] / 1074.3 - 1) < 0.01, r["expected_elements"]
+assert r["quality"]["inverted"] == 0, r["quality"]
+PYEOF
+expect_rc 0 "stats text" "$ANISO" stats "$W/out.mesh" --metric "$W/res.sol"
+grep -q "^  area  *1$" "$W/out" && grep -q "complexity .*a unit mesh has about" "$W/out" && pass "text: area and complexity" \
+  || fail "stats text: $(tail -3 "$W/out")"
+# an inverted triangle is refused (exit 2, nothing printed on stdout): stats measures valid meshes only
+awk 'BEGIN{t=0} /^Triangles/{t=1;print;next} t==1{print;t=2;next} t==2{x=$2;$2=$3;$3=x;t=3} {print}' "$W/out.mesh" >"$W/inv.mesh"
+expect_rc 2 "stats of an inverted mesh" "$ANISO" stats "$W/inv.mesh" --metric "$W/res.sol" --json
+[ ! -s "$W/out" ] && grep -q "inverted" "$W/err" && pass "the message names the inverted triangle" || fail "inverted: $(cat "$W/err")"
+# and they agree with the independent checker on elements (exact) and in-band share (close)
+if have_tools "cross-check with meshcheck.py"; then
+  $PY - "$W/stats.json" "$TOOLS" "$W/out.mesh" <<'PYEOF' && pass "stats agree with meshcheck.py" || fail "stats disagree with meshcheck.py"
 import json, sys
 sys.path.insert(0, sys.argv[2])
 import meshcheck
@@ -33,7 +57,10 @@ ref = meshcheck.check("linear-2d", sys.argv[3])
 assert ours["elements"] == ref["elements"], (ours["elements"], ref["elements"])
 assert abs(ours["length"]["in_band"] - ref["len_in_range"]) < 0.01, (ours["length"]["in_band"], ref["len_in_range"])
 assert abs(ours["quality"]["min"] - ref["q_min"]) < 0.05, (ours["quality"]["min"], ref["q_min"])
+assert abs(ours["measure"] - ref["measure"]) < 1e-12, (ours["measure"], ref["measure"])
+assert abs(ours["elements_over_expected"] / ref["elements_over_target"] - 1) < 0.01, (ours["elements_over_expected"], ref["elements_over_target"])
 PYEOF
+fi
 
 # convert round trip through every format keeps the counts
 for ext in meshb msh; do

@@ -2,7 +2,7 @@
 # Bad input: one line naming the file and line or entity and the problem, exit code 2, no output
 # file, the input never modified.
 source "$(dirname "$0")/lib.sh"
-$PY "$SHARED/tools/gen.py" linear-2d 3 "$W/good" || { echo "gen.py failed"; exit 1; }
+case_start linear-2d 3 "$W/good" || { echo "start mesh and metric failed"; exit 1; }
 
 # bad_case NAME EXPECTED_TEXT: $W/NAME.mesh (+ $W/NAME.sol) must be refused
 bad_case() {

@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
-# aniso error: the P1 interpolation error against closed forms and against the independent
-# checker (../shared/tools/meshcheck.py samples 16 points per element: our max must be at least
-# its max, our L2 close to its estimate).
+# aniso error: the P1 interpolation error against closed forms and, when ../shared is beside the
+# clone, against the independent checker (../shared/tools/meshcheck.py samples 16 points per
+# element: our max must be at least its max, our L2 close to its estimate).
 source "$(dirname "$0")/lib.sh"
 F2='tanh(60*x)-tanh(60*(x-y)-30)'
 CIRCLE='tanh(50*(sqrt((x-0.5)^2+(y-0.5)^2)-0.25))'
 
 # x² on the 10x10 grid: e = x(x − h) per column: max h²/4, L2 h²/√30, H1 semi h/√3 (h = 0.1)
-$PY "$SHARED/tools/gen.py" tanh-2d 10 "$W/g10" >/dev/null
+"$ANISO" generate square 10 -o "$W/g10.mesh" >/dev/null || { echo "aniso generate failed"; exit 1; }
 expect_rc 0 "error --json on x^2" "$ANISO" error "$W/g10.mesh" --function 'x^2' --json
 $PY - "$W/out" <<'PYEOF' && pass "closed forms of x^2 on the 10x10 grid" || fail "x^2 errors: $(cat "$W/out")"
 import json, math, sys
@@ -23,7 +23,8 @@ grep -q "H1 semi" "$W/out" && grep -q "L2" "$W/out" && pass "text lists max, L2,
 # against meshcheck.py on adapted meshes of two functions it knows (tanh-2d and circle-2d)
 compare() {  # compare CASE FUNCTION MESH
   "$ANISO" error "$3" --function "$2" --json -v -1 >"$W/ours.json" || { fail "$1: aniso error failed"; return; }
-  $PY "$SHARED/tools/meshcheck.py" "$1" "$3" --json >"$W/ref.json" || { fail "$1: meshcheck failed"; return; }
+  have_tools "cross-check of $1 with meshcheck.py" || return 0
+  $PY "$TOOLS/meshcheck.py" "$1" "$3" --json >"$W/ref.json" || { fail "$1: meshcheck failed"; return; }
   $PY - "$W/ours.json" "$W/ref.json" <<'PYEOF' && pass "$1: $(cat "$W/cmp")" || fail "$1: $(cat "$W/cmp")"
 import json, sys
 ours, ref = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
@@ -34,7 +35,7 @@ assert ours["max"] >= ref["interp_err_max"] * (1 - 1e-12), msg
 assert abs(ours["l2"] / ref["interp_err_l2"] - 1) < 0.15, msg
 PYEOF
 }
-$PY "$SHARED/tools/gen.py" tanh-2d 40 "$W/s40" >/dev/null
+"$ANISO" generate square 40 -o "$W/s40.mesh" >/dev/null || fail "aniso generate"
 compare tanh-2d "$F2" "$W/s40.mesh"
 "$ANISO" adapt "$W/s40.mesh" --function "$F2" --target 3000 -o "$W/f2.mesh" -v -1 || fail "adapt f2"
 compare tanh-2d "$F2" "$W/f2.mesh"

@@ -3,8 +3,7 @@
 # file and the problem, no output written. A Hessian that is zero everywhere is not an error: it
 # gives the hmax metric and mesh, finite, with the unmet target reported (exit 1).
 source "$(dirname "$0")/lib.sh"
-$PY "$SHARED/tools/gen.py" tanh-2d 8 "$W/s" || { echo "gen.py failed"; exit 1; }
-rm "$W/s.sol"
+"$ANISO" generate square 8 -o "$W/s.mesh" >/dev/null || { echo "aniso generate failed"; exit 1; }
 cp "$W/s.mesh" "$W/s.mesh.orig"
 
 # refused TEXT CMD...: exit 2, one line on stderr containing TEXT, no $W/o.* left behind

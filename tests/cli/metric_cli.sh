@@ -3,8 +3,7 @@
 # natural and interface metrics, intersection; the .sol it writes feeds aniso adapt.
 source "$(dirname "$0")/lib.sh"
 F2='tanh(60*x)-tanh(60*(x-y)-30)'
-$PY "$SHARED/tools/gen.py" tanh-2d 20 "$W/s" || { echo "gen.py failed"; exit 1; }
-rm "$W/s.sol"  # the analytic metric: not wanted here
+"$ANISO" generate square 20 -o "$W/s.mesh" >/dev/null || { echo "aniso generate failed"; exit 1; }
 
 # sol_info FILE: "<dimension> <count> <type>" of a Medit ASCII .sol
 sol_info() { awk '/^Dimension/{getline d; if (d=="") d=$2} /^SolAtVertices/{getline n; getline t; print d, n, t; exit}' "$1"; }
@@ -112,7 +111,7 @@ for a, b, c in zip(rows(sys.argv[1]), rows(sys.argv[2]), rows(sys.argv[3])):
 PYEOF
 
 # 3D: a tetrahedral mesh gets 6-component tensors
-$PY "$SHARED/tools/gen.py" linear-3d 3 "$W/c" && rm "$W/c.sol"
+"$ANISO" generate cube 3 -o "$W/c.mesh" >/dev/null || fail "aniso generate cube"
 expect_rc 0 "3D --function --err" "$ANISO" metric "$W/c.mesh" --function 'x^2 + y*z' --err 1e-2 -o "$W/c3.sol"
 [ "$(sol_info "$W/c3.sol" | cut -d' ' -f1,3,4)" = "3 1 3" ] && pass "3D tensor sol" || fail "3D sol: $(sol_info "$W/c3.sol")"
 expect_rc 0 "3D --natural" "$ANISO" metric "$W/c.mesh" --natural -o "$W/c3n.sol"
