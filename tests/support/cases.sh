@@ -2,10 +2,11 @@
 # as `aniso generate` writes it and the metric as `aniso metric --sizes/--angle` samples it, so
 # that the CLI and acceptance scripts run in a clone without ../shared. Sourced by
 # tests/cli/lib.sh and tests/acceptance/lib/common.sh, which set $ANISO.
-# tests/cli/metric_analytic.sh checks that every metric here equals cases.py's (when ../shared
-# is there).
+# tests/cli/metric_analytic.sh checks, when ../shared is there, that every metric here equals
+# cases.py's (to round-off: 0 to 9e-16 of the largest entry) and that case_start writes gen.py's
+# start mesh and metric bit for bit.
 
-# CASE_SHAPE CASE: "square" or "cube", the box of the case.
+# case_shape CASE: "square" or "cube", the box of the case.
 case_shape() {
   case $1 in
     *-3d*) echo cube ;;
