@@ -15,7 +15,7 @@
 #   linear-2d:     1191 triangles, in band 1.0000 / 0.9989, q_min 0.8504 / 0.8504, elements over
 #                  target 1.107 / 1.109 (targets 1076.3 / 1073.9; the closed form is 1074.3)
 #   rotated-2d:    identical (a constant metric): 0.9974, q_min 0.3834, 1.110
-#   linear-2d-x10: log 0.9786 / 0.9786, q_min 0.7129 / 0.7129; size 0.9984 / 0.9984, 0.5399 / 0.5399
+#   linear-2d-x10: log 0.9797 / 0.9797, q_min 0.7204 / 0.7204; size 0.9987 / 0.9987, 0.6829 / 0.6829
 # On linear-2d stats' in-band share reads 0.11 points above meshcheck's, so its threshold is
 # raised by that gap rounded up to 0.005: 0.985 where meshcheck's is 0.98, as strict as before;
 # elsewhere the two agree and the thresholds are the same. Default gradation and gradation off

@@ -20,7 +20,10 @@ case_metric_args() {
   case $1 in
     linear-2d) CASE_METRIC=(--sizes 0.1 "$lin2") ;;
     linear-2d-fine) CASE_METRIC=(--sizes 0.1 '0.0001 + 2*(0.1 - 0.0001)*abs(y - 0.5)') ;;
-    linear-2d-x10) CASE_METRIC=(--sizes 0.01 "($lin2)/10") ;;
+    # every size / 10: the same metric as --sizes 0.01 "($lin2)/10", but written as cases.py
+    # computes it, (1/h²)·10², so that it is gen.py's bit for bit (the sizes form differs in the
+    # last bit, and the one-pass run from it differs)
+    linear-2d-x10) CASE_METRIC=(--tensor '1/0.1^2*100' 0 "1/($lin2)^2*100") ;;
     rotated-2d) CASE_METRIC=(--sizes 0.05 0.005 --angle 'pi/6') ;;
     linear-3d) CASE_METRIC=(--sizes 0.1 0.1 '0.01 + 2*(0.1 - 0.01)*abs(z - 0.5)') ;;
     linear-3d-ugawg) CASE_METRIC=(--sizes 0.1 0.1 '0.001 + 2*(0.1 - 0.001)*abs(z - 0.5)') ;;
