@@ -30,7 +30,10 @@ namespace aniso {
 template <int D, class Model>
 void Engine<D, Model>::collect_neighbours(const Ball& b, Index centre, std::vector<Index>& out) {
   out.clear();
-  if (vmark_.size() < static_cast<size_t>(mesh_.vertex_capacity())) vmark_.resize(mesh_.vertex_capacity() + 1024, 0);
+  if (vmark_.size() < static_cast<size_t>(mesh_.vertex_capacity())) {
+    vmark_.resize(mesh_.vertex_capacity() + 1024, 0);
+    vpos_.resize(vmark_.size(), 0);
+  }
   if (vmark_gen_ > 0xfffffff0u) {
     std::fill(vmark_.begin(), vmark_.end(), 0);
     vmark_gen_ = 0;
@@ -40,7 +43,10 @@ void Engine<D, Model>::collect_neighbours(const Ball& b, Index centre, std::vect
     // the fan is in order: each triangle's counter-clockwise vertex, and the far end of an open fan
     for (int k = 0; k < b.size(); ++k) out.push_back(mesh_.cell(b.cells[k])[(b.local[k] + 1) % 3]);
     if (!b.closed) out.push_back(mesh_.cell(b.cells.back())[(b.local.back() + 2) % 3]);
-    for (Index x : out) vmark_[x] = vmark_gen_;
+    for (size_t k = 0; k < out.size(); ++k) {
+      vmark_[out[k]] = vmark_gen_;
+      vpos_[out[k]] = static_cast<int>(k);
+    }
     return;
   }
   for (int k = 0; k < b.size(); ++k) {
@@ -48,6 +54,7 @@ void Engine<D, Model>::collect_neighbours(const Ball& b, Index centre, std::vect
     for (int i = 0; i <= D; ++i)
       if (p[i] != centre && vmark_[p[i]] != vmark_gen_) {
         vmark_[p[i]] = vmark_gen_;
+        vpos_[p[i]] = static_cast<int>(out.size());
         out.push_back(p[i]);
       }
   }

@@ -12,6 +12,7 @@
 /// Instantiations: ⟨2, MetricModel<2>⟩ (planar metric adaptation), ⟨2, EmbeddingModel<2>⟩ (HDE
 /// in R⁵), ⟨3, MetricModel<3>⟩ (tetrahedral metric adaptation).
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -87,16 +88,17 @@ class Engine {
   /// Quality of cell c, from the mesh's cache when it is known.
   double quality(Index c) const {
     double& q = mesh_.cquality[c];
-    if (q != q) {  // NaN: not known since c last changed
-      Point p[D + 1];
-      const Point* pp[D + 1];
-      for (int i = 0; i <= D; ++i) {
-        p[i] = point(mesh_.cell(c)[i]);
-        pp[i] = &p[i];
-      }
-      q = model_.quality(pp);
-    }
+    if (q != q) q = compute_quality(c);  // NaN: not known since c last changed
     return q;
+  }
+  double compute_quality(Index c) const {
+    Point p[D + 1];
+    const Point* pp[D + 1];
+    for (int i = 0; i <= D; ++i) {
+      p[i] = point(mesh_.cell(c)[i]);
+      pp[i] = &p[i];
+    }
+    return model_.quality(pp);
   }
   /// Quality of cell c with its local vertex l at p instead.
   double quality_with(Index c, int l, const Point& p) const;
@@ -179,11 +181,21 @@ class Engine {
   void commit_split(CavityT& cav);
   void commit_collapse(CavityT& cav);
   void commit_move(CavityT& cav);
-  /// The worst quality of ball b with its vertex at p, stopping once below stop_below.
-  double ball_quality_at(const Ball& b, const Point& p, double stop_below) const;
-  bool ball_valid_at(const Ball& b, const Position& x) const {
-    for (int k = 0; k < b.size(); ++k)
-      if (!valid_with(b.cells[k], b.local[k], x.v.data())) return false;
+  /// The worst quality of the ball gather_move gathered with its vertex at p, stopping once below
+  /// stop_below (the other vertices' points are the gathered ones: nothing is loaded again).
+  double ball_quality_at(const Point& p, double stop_below) const;
+  /// Whether every cell of the ball gather_move gathered stays valid with its centre at x (from
+  /// the gathered points: nothing is loaded again).
+  bool ball_valid_at(const Position& x, const Position& centre) const {
+    const double* now[D + 1];
+    const double* moved[D + 1];
+    for (const auto& pos : ball_pos_) {
+      for (int i = 0; i <= D; ++i) {
+        now[i] = pos[i] < 0 ? centre.v.data() : points_[pos[i]].x.v.data();
+        moved[i] = pos[i] < 0 ? x.v.data() : now[i];
+      }
+      if (!Validity::valid(moved, now)) return false;
+    }
     return true;
   }
   double min_quality(const std::vector<Index>& cells) const {
@@ -191,8 +203,8 @@ class Engine {
     for (Index c : cells) q = std::min(q, quality(c));
     return q;
   }
-  /// The smoothing target of vertex v at pv (its neighbours' points in `points_`).
-  bool smoothing_target(SmoothGoal goal, const Ball& ball, const Point& pv, Position& target) const;
+  /// The smoothing target of the vertex gather_move gathered, at pv.
+  bool smoothing_target(SmoothGoal goal, const Point& pv, Position& target) const;
   /// Where v goes when moved by d: v + d inside, the boundary policy's point on the boundary.
   bool place(Index v, const Ball& ball, const Position& d, Position& x) const {
     if (!on_boundary(v)) {
@@ -220,8 +232,10 @@ class Engine {
   CavityT cav_;
   ReplaceScratch<D> replace_;
   // scratch of the operators (no allocation in the hot loop once warm)
-  std::vector<Index> verts_, verts2_;
+  std::vector<Index> verts_;
   std::vector<Point> points_;
+  std::vector<int> vpos_;  ///< a neighbour's position in verts_ (set by collect_neighbours)
+  std::vector<std::array<int, D + 1>> ball_pos_;  ///< per cell of the gathered ball: its vertices' positions in points_, −1 for the centre
   std::vector<std::uint32_t> vmark_;
   std::uint32_t vmark_gen_ = 0;
 };

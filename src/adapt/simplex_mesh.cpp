@@ -260,6 +260,21 @@ template <int D, int A>
 Index SimplexMesh<D, A>::find_edge(Index a, Index b) const {
   const Index start = v2c[a];
   if (start == kNone) return kNone;
+  if constexpr (D == 2) {
+    // around a, counter-clockwise then clockwise (an open fan), as gather_ball walks
+    for (int dir = 1; dir <= 2; ++dir) {
+      Index c = start;
+      for (;;) {
+        const int l = local_index(c, a);
+        if (c2v[3 * static_cast<size_t>(c) + (l + 1) % 3] == b || c2v[3 * static_cast<size_t>(c) + (l + 2) % 3] == b) return c;
+        const Index nb = c2c[3 * c + (l + dir) % 3];
+        if (nb == kNone) break;
+        c = slot_cell<2>(nb);
+        if (c == start) return kNone;
+      }
+    }
+    return kNone;
+  }
   const std::uint32_t gen = next_mark();
   std::vector<Index>& queue = queue_;  // scratch: no allocation once warm
   queue.clear();

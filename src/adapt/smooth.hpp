@@ -48,14 +48,18 @@ double Engine<D, Model>::quality_with(Index c, int l, const Point& p) const {
 }
 
 template <int D, class Model>
-double Engine<D, Model>::ball_quality_at(const Ball& b, const Point& p, double stop_below) const {
+double Engine<D, Model>::ball_quality_at(const Point& p, double stop_below) const {
   double q_min = 1e300;
-  for (int k = 0; k < b.size() && q_min >= stop_below; ++k) q_min = std::min(q_min, quality_with(b.cells[k], b.local[k], p));
+  const Point* pp[D + 1];
+  for (size_t k = 0; k < ball_pos_.size() && q_min >= stop_below; ++k) {
+    for (int i = 0; i <= D; ++i) pp[i] = ball_pos_[k][i] < 0 ? &p : &points_[ball_pos_[k][i]];
+    q_min = std::min(q_min, model_.quality(pp));
+  }
   return q_min;
 }
 
 template <int D, class Model>
-bool Engine<D, Model>::smoothing_target(SmoothGoal goal, const Ball& ball, const Point& pv, Position& target) const {
+bool Engine<D, Model>::smoothing_target(SmoothGoal goal, const Point& pv, Position& target) const {
   Position sum{};
   int count = 0;
   if (goal == SmoothGoal::kLength) {
@@ -68,14 +72,11 @@ bool Engine<D, Model>::smoothing_target(SmoothGoal goal, const Ball& ball, const
     }
   } else {
     // each facet opposite v proposes the apex of the regular simplex over it
-    for (int k = 0; k < ball.size(); ++k) {
-      const Index* p = mesh_.cell(ball.cells[k]);
-      Point f[D];
+    for (const auto& pos : ball_pos_) {
+      int centre = 0;
+      while (pos[centre] >= 0) ++centre;
       const Point* pf[D];
-      for (int j = 0; j < D; ++j) {
-        f[j] = point(p[Simplex<D>::kApexFacet[ball.local[k]][j]]);
-        pf[j] = &f[j];
-      }
+      for (int j = 0; j < D; ++j) pf[j] = &points_[pos[Simplex<D>::kApexFacet[centre][j]]];
       sum = sum + model_.ideal_apex(pf, pv);
       ++count;
     }
@@ -94,6 +95,12 @@ double Engine<D, Model>::gather_move(Index v, CavityT& cav) {
   collect_neighbours(cav.ball, v, verts_);
   points_.clear();
   for (Index x : verts_) points_.push_back(point(x));
+  ball_pos_.resize(cav.ball.cells.size());
+  for (int k = 0; k < cav.ball.size(); ++k)
+    for (int i = 0; i <= D; ++i) ball_pos_[k][i] = i == cav.ball.local[k] ? -1 : vpos_[mesh_.cell(cav.ball.cells[k])[i]];
+  // Triangles' qualities are recomputed from the points just gathered (cheaper than reading the
+  // cache, measured); tetrahedra's come from the cache (each costs an exponential).
+  if constexpr (D == 2) return ball_quality_at(point(v), -1e300);
   double q = 1e300;
   for (Index c : cav.ball.cells) q = std::min(q, quality(c));
   return q;
@@ -117,18 +124,18 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_smooth(Index v, S
   if (goal == SmoothGoal::kLength && in_band && old_min >= opt_.smooth_skip_quality) return cav.conclude(OpResult::kRejectedLength);
 
   Position target;
-  if (!smoothing_target(goal, ball, pv, target)) return cav.conclude(OpResult::kRejectedLength);
+  if (!smoothing_target(goal, pv, target)) return cav.conclude(OpResult::kRejectedLength);
   const Position step = target - pv.x;
   for (double relax : {1.0, 0.5, 0.25}) {
     Position x;
     if (!place(v, ball, relax * step, x)) return cav.conclude(OpResult::kRejectedBoundary);
     // a move of a small fraction of an edge is not worth its cost (nor its stamp)
     if (relax == 1.0 && model_.local_length(pv, x - pv.x) < min_move_) return cav.conclude(OpResult::kRejectedLength);
-    if (!ball_valid_at(ball, x)) continue;
+    if (!ball_valid_at(x, pv.x)) continue;
     const Point px = model_.make(x, pv);
     // below this the move is refused whatever the rest gives: stop scoring there
     const double hopeless = goal == SmoothGoal::kQuality ? old_min * (1.0 + 1e-6) : std::min(old_min, opt_.smooth_quality_floor);
-    const double new_min = ball_quality_at(ball, px, hopeless);
+    const double new_min = ball_quality_at(px, hopeless);
     if (new_min < hopeless) continue;
     bool keep;
     if (goal == SmoothGoal::kQuality) {
@@ -197,14 +204,14 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_optimize(Index v,
   constexpr double kNo = -1e300;
   // the objective at x, or kNo when invalid or not above `need`
   auto score = [&](const Position& x, Point& px, double need) {
-    if (!ball_valid_at(ball, x)) return kNo;
+    if (!ball_valid_at(x, p0.x)) return kNo;
     px = model_.make(x, p0);
     if (lengths) {
       const double f = -energy(px);
       if (!(f > need)) return kNo;
-      return ball_quality_at(ball, px, q_keep) >= q_keep ? f : kNo;
+      return ball_quality_at(px, q_keep) >= q_keep ? f : kNo;
     }
-    const double qmin = ball_quality_at(ball, px, std::nextafter(need, 2.0));
+    const double qmin = ball_quality_at(px, std::nextafter(need, 2.0));
     if (!(qmin > need)) return kNo;
     // no edge pushed out of the length band for the worse
     for (size_t j = 0; j < points_.size(); ++j) {

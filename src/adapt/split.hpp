@@ -126,7 +126,7 @@ void Engine<D, Model>::commit_split(CavityT& cav) {
     }
     m.v2c[a] = c;
   }
-  m.v2c[v] = sh.cells[0];
+  m.v2c[v] = verts_[0];  // a b-half: it holds the edge (v, b), the next piece of a multi-piece split
   if (const EdgeInfo* tagged = m.edges.find(a, b)) {
     const EdgeInfo info = *tagged;
     m.edges.erase(a, b);

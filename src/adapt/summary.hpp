@@ -81,7 +81,7 @@ class SummaryBuilder {
 };
 
 /// Summary of a mesh under a length model (anything with point/length/quality); every edge
-/// counted once.
+/// counted once (in 3D by sorting the edges of the cells, in 2D by the facet slots).
 template <int D, int A, class Model>
 MeshSummary summarize(const SimplexMesh<D, A>& m, const Model& model) {
   SummaryBuilder b(m.n_vertices(), m.n_cells());
@@ -98,8 +98,14 @@ MeshSummary summarize(const SimplexMesh<D, A>& m, const Model& model) {
       pp[i] = &p[i];
     }
     b.add_quality(model.quality(pp));
-    for (const auto& e : Simplex<D>::kEdge) {
-      const Index lo = std::min(v[e[0]], v[e[1]]), hi = std::max(v[e[0]], v[e[1]]);
+    for (int e = 0; e < Simplex<D>::kEdges; ++e) {
+      const int i = Simplex<D>::kEdge[e][0], j = Simplex<D>::kEdge[e][1];
+      if constexpr (D == 2) {  // an edge is a facet: counted from its lower slot
+        const Index s = 3 * c + e;
+        if (m.c2c[s] == kNone || m.c2c[s] > s) b.add_length(model.length(p[i], p[j]));
+        continue;
+      }
+      const Index lo = std::min(v[i], v[j]), hi = std::max(v[i], v[j]);
       keys.push_back(static_cast<std::uint64_t>(static_cast<std::uint32_t>(lo)) << 32 | static_cast<std::uint32_t>(hi));
     }
   }

@@ -68,9 +68,11 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_swap_2d(Index a, 
   if (orient2d(xc, pa.x.v.data(), pd.x.v.data()) <= 0 || orient2d(xc, pd.x.v.data(), pb.x.v.data()) <= 0)
     return cav.conclude(OpResult::kRejectedInverted);
   // With the quad strictly convex, cd cannot already be an edge: it would cross ab.
+  const Point* cab[3] = {&pc, &pa, &pb};
+  const Point* dba[3] = {&pd, &pb, &pa};
   const Point* cad[3] = {&pc, &pa, &pd};
   const Point* cdb[3] = {&pc, &pd, &pb};
-  const double q_old = std::min(quality(t), quality(t2));
+  const double q_old = std::min(model_.quality(cab), model_.quality(dba));  // from the points at hand
   const double q_new = std::min(model_.quality(cad), model_.quality(cdb));
   const double l_new = model_.length(pc, pd);
   if (for_length) {

@@ -17,27 +17,28 @@ namespace aniso {
 /// The logarithmic mean (la − lb)/ln(la/lb) of two metric length densities (≥ 0): the one
 /// spelling of the geometric edge-length rule, used by every length model (it is the hottest
 /// function of the mesher, so it avoids the logarithm where it can).
-/// With s = la + lb and x = |la − lb| / s ∈ [0, 1), L = (s/2) · x / atanh(x)
+/// With s = la + lb and x = (la − lb) / s ∈ (−1, 1), L = (s/2) · x / atanh(x)
 ///   = (s/2) / (1 + x²/3 + x⁴/5 + x⁶/7 + …).
-/// For x < 0.3 (densities within a factor 1.86: most edges of a graded mesh) the series is
-/// summed to x²⁸ (truncation < 0.09¹⁵/31 ≈ 7e-18) and needs no logarithm; beyond, log1p. Accurate
-/// to a few ulps everywhere, continuous, symmetric to the bit (L(la, lb) == L(lb, la)), 0 when
-/// either density is 0, NaN when either is NaN.
+/// For |x| < 0.3 (densities within a factor 1.86: most edges of a graded mesh) the series is
+/// summed to x²⁶ (truncation < 0.09¹⁴/29 ≈ 8e-17) in Estrin's scheme, with no logarithm; beyond,
+/// log1p. Accurate to a few ulps everywhere (3.5e-16 measured), continuous, symmetric to the bit
+/// (L(la, lb) == L(lb, la): the series reads only x²), 0 when either density is 0, NaN when
+/// either is NaN.
 inline double geometric_edge_length(double la, double lb) {
-  // Ternaries, not fmax/fmin, which would drop a NaN density and hide the bad metric.
-  const double hi = la > lb ? la : lb, lo = la > lb ? lb : la;
-  const double s = hi + lo, d = hi - lo;
-  // Strict, so that d = s = 0 (a zero-length edge) takes the series branch and gives 0.
-  if (d < 0.3 * s || !(s > 0)) {
-    const double x = d / (s == 0.0 ? 1.0 : s), y = x * x;
-    // 1 + y/3 + y²/5 + … + y¹⁴/29, in two interleaved Horner chains (y² steps) for speed
-    const double y2 = y * y;
-    const double even =
-        1.0 + y2 * (1.0 / 5 + y2 * (1.0 / 9 + y2 * (1.0 / 13 + y2 * (1.0 / 17 + y2 * (1.0 / 21 + y2 * (1.0 / 25 + y2 * (1.0 / 29)))))));
-    const double odd = 1.0 / 3 + y2 * (1.0 / 7 + y2 * (1.0 / 11 + y2 * (1.0 / 15 + y2 * (1.0 / 19 + y2 * (1.0 / 23 + y2 * (1.0 / 27))))));
-    return 0.5 * s / (even + y * odd);
+  const double s = la + lb;
+  if (s == 0.0) return 0.0;  // a zero-length edge (NaN compares unequal and goes on)
+  const double x = (la - lb) / s, y = x * x;
+  if (y < 0.09) {
+    const double y2 = y * y, y4 = y2 * y2;
+    const double p0 = 1.0 + y * (1.0 / 3) + y2 * (1.0 / 5 + y * (1.0 / 7));
+    const double p1 = (1.0 / 9 + y * (1.0 / 11)) + y2 * (1.0 / 13 + y * (1.0 / 15));
+    const double p2 = (1.0 / 17 + y * (1.0 / 19)) + y2 * (1.0 / 21 + y * (1.0 / 23));
+    const double p3 = 1.0 / 25 + y * (1.0 / 27);
+    return 0.5 * s / (p0 + y4 * (p1 + y4 * (p2 + y4 * p3)));
   }
+  // Ternaries, not fmax/fmin, which would drop a NaN density and hide the bad metric.
   // ln(hi/lo) = log1p(d/lo); lo = 0 gives log1p(inf) = inf and L = 0.
+  const double hi = la > lb ? la : lb, lo = la > lb ? lb : la, d = hi - lo;
   return d / std::log1p(d / lo);
 }
 

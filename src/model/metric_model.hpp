@@ -61,7 +61,9 @@ class MetricModel {
   /// Stored data of vertex v (the mesh gives the coordinates).
   Point point(Index v, const Vec<D>& x) const {
     const size_t k = kN * static_cast<size_t>(v);
-    return {x, Sym<D>::load(&metric_[k]), Sym<D>::load(&log_[k]), hint_[v]};
+    Point p{x, Sym<D>::load(&metric_[k]), {}, hint_[v]};
+    if (mean_ == MetricMean::kLogEuclidean) p.log = Sym<D>::load(&log_[k]);  // only that mean reads it
+    return p;
   }
   /// A new point at x; `near` is a stored point close to x (its hint seeds the field query).
   Point make(const Vec<D>& x, const Point& near) const {
@@ -126,7 +128,6 @@ class MetricModel {
     return regular_apex(mean_metric(p, D + 1, &unused), x);
   }
 
-  const std::vector<double>& metrics() const { return metric_; }
 
  private:
   /// The mean metric of the k points (see the header), and its √det; the log-Euclidean mean is
@@ -152,6 +153,7 @@ class MetricModel {
 
   const MetricField<D>& field_;
   MetricMean mean_;
+  // per vertex; the logarithms apart, since the arithmetic mean never reads them
   std::vector<double> metric_, log_;
   std::vector<Index> hint_;
 };
