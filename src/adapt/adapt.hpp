@@ -36,12 +36,19 @@ struct AdaptOptions {
   /// split_length): the mesh is refined level by level, and the collapses and swaps of each level
   /// see a mesh close to the next one. Splitting every long edge at once went through twice the
   /// final element count on the UGAWG cube (2.7x the time). 0: every long edge at once.
+  /// In 2D it lowered rotated-2d's count to 0.93 of the target and raised the solve loop's
+  /// error by 10% (measured), so every long edge is split at once there.
   double progressive_split = D == 2 ? 0.0 : 0.7;
   /// A short edge that neither collapses nor merges is swapped away when its shell's new edges
   /// are all in the band and the worst quality keeps this fraction of the old (and the floor).
   /// 0: no such swap.
+  /// (In 2D the flip of a short diagonal almost never keeps both new edges in the band: no effect
+  /// measured, so it is off there.)
   double short_swap_keep = D == 2 ? 0.0 : 0.8;
-  bool merge = D == 3;  ///< a short edge whose collapse would make a long edge is merged at its midpoint
+  /// A short edge whose collapse would make a long edge is merged at its midpoint. Not in 2D: there
+  /// it changed the counts of the function loop by −7% to +22% and lowered linear-2d's share in
+  /// band (99.89% → 99.76%).
+  bool merge = D == 3;
   int refine_swap_rounds = D == 2 ? 3 : 2;
   double refine_swap_below = D == 2 ? 2.0 : 0.6;  ///< cells worse than this are tried for swaps (2: all)
   /// The settle rule: the passes stop when, settle_passes times in a row, at most
@@ -54,11 +61,21 @@ struct AdaptOptions {
   int polish_passes = D == 2 ? 4 : 3;
   double polish_swap_below = D == 2 ? 2.0 : 0.6;
   double quality_smooth_below = D == 2 ? 2.0 : 0.6;  ///< quality smoothing of the vertices of cells worse than this
-  bool length_optimization = D == 3;  ///< compass search for the ends of edges still out of the band
+  /// Compass search for the ends of edges still out of the band. In 2D too since the engines
+  /// were one: on the reference protocol it took linear-2d from 99.89% to 99.95% of the edges
+  /// in band and rotated-2d from 99.85% to 99.99%, the function and solve loops unchanged within
+  /// their noise (bench/RESULTS.md, "engine-unification").
+  bool length_optimization = true;
   /// The polish attacks cells worse than this one by one (swaps of their edges and faces,
-  /// optimisation of their vertices, the collapse of their shortest edge). 0: off.
-  double sliver_below = D == 2 ? 0.0 : 0.45;
-  int finish_passes = D == 2 ? 3 : 0;  ///< rounds of compass search on the vertices of cells below finish_below
+  /// optimisation of their vertices, the collapse of their shortest edge). 0: off. In 2D at 0.6:
+  /// without it a one-pass run (linear-2d-x10, --interp size) kept a triangle of quality 0.14
+  /// squeezed against a side inside the layer (0.71 with it); in 3D at 0.5 and above it lowered
+  /// polar-1's share in band (94.5% → 94.1–94.2%).
+  double sliver_below = D == 2 ? 0.6 : 0.45;
+  /// Rounds of compass search on the vertices of cells below finish_below. Not in 3D: there it
+  /// raised linear-3d's q_min (0.51 → 0.60) but cost polar-1 0.2–0.5 points in band (measured:
+  /// the model's quality and the checker's part ways where polar-1's axes turn).
+  int finish_passes = D == 2 ? 3 : 0;
   double finish_below = 0.85;
 
   /// Called after every phase with its name (tests pass check_mesh here).

@@ -36,7 +36,8 @@ struct EngineOptions {
   double quality_floor = D == 2 ? 0.02 : 0.1;
   /// A split may not divide the worst quality of its cells by more than 1 / this: a new cell 20
   /// times worse than its parent is near-degenerate (a split point almost in the plane of the
-  /// opposite facet in the model), and no later operation repairs it. 0: no such rule.
+  /// opposite facet in the model), and no later operation repairs it. 0: no such rule. Off in
+  /// 3D, measured: at 0.05 it lowered linear-3d's q_min (0.51 → 0.45) for nothing on polar-1.
   double split_quality_ratio = D == 2 ? 0.05 : 0.0;
   double smooth_quality_floor = D == 2 ? 0.5 : 0.4;  ///< a smoothing move for lengths keeps this quality
   double smooth_min_move = 0.02;                     ///< smaller moves (model length) are skipped
@@ -45,7 +46,8 @@ struct EngineOptions {
   /// in 3D: a Delaunay tetrahedralisation is full of slivers, tetrahedral swaps go by quality.
   bool delaunay_swap = false;
   /// A ball this good with every edge length in [1/skip_band, skip_band] is not smoothed for
-  /// lengths (it has little to gain; 3D, where a ball has ~25 cells). 2 (off) in 2D.
+  /// lengths (it has little to gain; 3D, where a ball has ~25 cells). 2 (off) in 2D, where it
+  /// cost q_min (linear-2d 0.85 → 0.83, measured).
   double smooth_skip_quality = D == 2 ? 2.0 : 0.5;
   double smooth_skip_band = 1.25;
   /// The compass search of optimize_vertex halves its step from 0.25 while it is above this,

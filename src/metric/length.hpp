@@ -17,24 +17,23 @@ namespace aniso {
 /// The logarithmic mean (la − lb)/ln(la/lb) of two metric length densities (≥ 0): the one
 /// spelling of the geometric edge-length rule, used by every length model (it is the hottest
 /// function of the mesher, so it avoids the logarithm where it can).
-/// With s = la + lb and x = (la − lb) / s ∈ (−1, 1), L = (s/2) · x / atanh(x)
-///   = (s/2) / (1 + x²/3 + x⁴/5 + x⁶/7 + …).
-/// For |x| < 0.3 (densities within a factor 1.86: most edges of a graded mesh) the series is
-/// summed to x²⁶ (truncation < 0.09¹⁴/29 ≈ 8e-17) in Estrin's scheme, with no logarithm; beyond,
-/// log1p. Accurate to a few ulps everywhere (3.5e-16 measured), continuous, symmetric to the bit
-/// (L(la, lb) == L(lb, la): the series reads only x²), 0 when either density is 0, NaN when
-/// either is NaN.
+/// With s = la + lb and x = (la − lb) / s ∈ (−1, 1), L = (s/2) · x / atanh(x), and
+///   x / atanh(x) = 1 − y/3 − 4y²/45 − 44y³/945 − …   (y = x²; the reciprocal of Σ yᵏ/(2k+1)).
+/// For |x| < 0.3 (densities within a factor 1.86: most edges of a graded mesh) that series is
+/// summed to y¹² in Estrin's scheme: no logarithm and a single division; beyond, log1p. Accurate
+/// to a few ulps everywhere (3.7e-16 measured), continuous, symmetric to the bit (L(la, lb) ==
+/// L(lb, la): the series reads only y), 0 when either density is 0, NaN when either is NaN.
 inline double geometric_edge_length(double la, double lb) {
   const double s = la + lb;
   if (s == 0.0) return 0.0;  // a zero-length edge (NaN compares unequal and goes on)
   const double x = (la - lb) / s, y = x * x;
   if (y < 0.09) {
-    const double y2 = y * y, y4 = y2 * y2;
-    const double p0 = 1.0 + y * (1.0 / 3) + y2 * (1.0 / 5 + y * (1.0 / 7));
-    const double p1 = (1.0 / 9 + y * (1.0 / 11)) + y2 * (1.0 / 13 + y * (1.0 / 15));
-    const double p2 = (1.0 / 17 + y * (1.0 / 19)) + y2 * (1.0 / 21 + y * (1.0 / 23));
-    const double p3 = 1.0 / 25 + y * (1.0 / 27);
-    return 0.5 * s / (p0 + y4 * (p1 + y4 * (p2 + y4 * p3)));
+    const double y2 = y * y, y4 = y2 * y2, y8 = y4 * y4;
+    const double a = 1.0 - y * (1.0 / 3) + y2 * (-4.0 / 45 - y * (44.0 / 945));
+    const double b = (-428.0 / 14175 - y * (10196.0 / 467775)) + y2 * (-0.016787551856334924 - y * 0.013502765051265932);
+    const double c = (-0.011203745637718733 - y * 0.009516073194527899) + y2 * (-0.008231206567350501 - y * 0.007224464737393906);
+    constexpr double d = -0.006417063031397296;
+    return 0.5 * s * (a + y4 * b + y8 * (c + y4 * d));
   }
   // Ternaries, not fmax/fmin, which would drop a NaN density and hide the bad metric.
   // ln(hi/lo) = log1p(d/lo); lo = 0 gives log1p(inf) = inf and L = 0.

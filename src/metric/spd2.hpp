@@ -73,15 +73,4 @@ inline Sym2 inv_square_sym2(const Sym2& s) {
   return out;
 }
 
-/// The apex v making (v, a, b) the equilateral triangle over ab in the metric m, on the left of
-/// a→b (so that (v, a, b) is counter-clockwise). A 90° turn in the metric is √det m · m⁻¹ J in the
-/// plane (J the 90° rotation), so v = (a + b)/2 + (√3/2) √det m · m⁻¹ J (b − a).
-inline Vec2 equilateral_apex(const Sym2& m, const Vec2& a, const Vec2& b) {
-  const double d = m.m[0] * m.m[2] - m.m[1] * m.m[1];
-  const Vec2 e = b - a;
-  const Vec2 je{{-e[1], e[0]}};
-  const Vec2 inv{{(m.m[2] * je[0] - m.m[1] * je[1]) / d, (-m.m[1] * je[0] + m.m[0] * je[1]) / d}};
-  return 0.5 * (a + b) + (0.5 * std::sqrt(3.0) * std::sqrt(d)) * inv;
-}
-
 }  // namespace aniso

@@ -13,8 +13,7 @@
 ///     worst elements. The log-Euclidean mean scored the same ones within 0.01 (UGAWG polar-1).
 ///     Each vertex keeps its log M, so the mean costs one exponential of the traceless part (the
 ///     quality does not depend on the scale), and none where the metrics are equal.
-///   - arithmetic, Σ M_i / (D + 1) (the default in 2D, where it measured better: see
-///     kDefaultMean).
+///   - arithmetic, Σ M_i / (D + 1) (the default in 2D: see kDefaultMean).
 #include <cmath>
 #include <vector>
 
@@ -51,9 +50,11 @@ class MetricModel {
   static constexpr int kAmbient = D;  ///< the positions are in R^D
   static constexpr const char* kName = "metric";
   static constexpr int kN = sym_size(D);
-  /// The mean of each dimension by default. 2D: the plain mean; measured on the reference
-  /// protocol and the function loop against the log-Euclidean one (see bench/RESULTS.md,
-  /// "engine-2d-mean").
+  /// The mean of each dimension by default. 2D: the plain mean, measured against the
+  /// log-Euclidean one on the reference protocol and the function and solve loops: the same
+  /// protocol figures within 0.06 points, the boundary-layer solve 5% worse, the circular front
+  /// 1% worse (a planar triangle's vertex metrics differ less than a tetrahedron's across a
+  /// layer, and the plain mean is cheaper).
   static constexpr MetricMean kDefaultMean = D == 2 ? MetricMean::kArithmetic : MetricMean::kLogEuclidean;
 
   explicit MetricModel(const MetricField<D>& field, MetricMean mean = kDefaultMean) : field_(field), mean_(mean) {}
@@ -109,7 +110,7 @@ class MetricModel {
   /// Signed mean-ratio quality of the simplex p[0..D] in the mean of its vertex metrics.
   double quality(const Point* const* p) const {
     double sqrt_det;
-    const Sym<D> m = mean_metric(p, D + 1, &sqrt_det);
+    const Sym<D> m = mean_metric(p, &sqrt_det);
     const double* x[D + 1];
     for (int i = 0; i <= D; ++i) x[i] = p[i]->x.v.data();
     return metric_quality<D>(x, m, sqrt_det);
@@ -125,16 +126,17 @@ class MetricModel {
     }
     p[D] = &v;
     double unused;
-    return regular_apex(mean_metric(p, D + 1, &unused), x);
+    return regular_apex(mean_metric(p, &unused), x);
   }
 
 
  private:
-  /// The mean metric of the k points (see the header), and its √det; the log-Euclidean mean is
+  /// The mean metric of the D + 1 points (see the header), and its √det; the log-Euclidean mean is
   /// taken up to a scale (determinant 1), which neither quality nor ideal_apex depends on.
-  Sym<D> mean_metric(const Point* const* p, int k, double* sqrt_det) const {
+  Sym<D> mean_metric(const Point* const* p, double* sqrt_det) const {
+    constexpr int k = D + 1;
     bool equal = true;
-    for (int i = 1; i < k && equal; ++i) equal = p[i]->m.m == p[0]->m.m;
+    for (int i = 1; i < k; ++i) equal = equal && p[i]->m.m == p[0]->m.m;
     if (equal) {
       *sqrt_det = std::sqrt(spd_det(p[0]->m));
       return p[0]->m;
