@@ -81,7 +81,8 @@ int run_adapt_function(AdaptArgs& a) {
       j["cycles"].push_back({{"cycle", s.cycle}, {"elements", s.elements}, {"vertices", s.vertices},
                              {"requested", s.requested_elements}, {"metric_elements", s.metric_elements},
                              {"flagged", s.flagged}, {"in_band", s.in_band}, {"q_min", s.q_min}, {"q_mean", s.q_mean},
-                             {"error_max", s.error_max}, {"error_l2", s.error_l2}, {"seconds", s.seconds}});
+                             {"error_max", s.error_max}, {"error_l2", s.error_l2}, {"seconds", s.seconds},
+                             {"remade_for_count", s.remade}});
     j["seconds_total"] = total.seconds();
     j["targets_met"] = r.unmet.empty();
     if (!r.unmet.empty()) j["unmet"] = r.unmet;

@@ -125,7 +125,16 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_smooth(Index v, S
 
   Position target;
   if (!smoothing_target(goal, pv, target)) return cav.conclude(OpResult::kRejectedLength);
-  const Position step = target - pv.x;
+  Position step = target - pv.x;
+  if (on_boundary(v)) {
+    // The move the boundary allows (on its curve, within its side) is what the relaxation
+    // shortens: relaxing first and placing after tried the same clamped point three times, and
+    // a boundary vertex in a layer normal to the boundary, whose target lies far along it, was
+    // never moved (f2, one pass from its 4th cycle: mean quality 0.923 against 0.946).
+    Position x1;
+    if (!place(v, ball, step, x1)) return cav.conclude(OpResult::kRejectedBoundary);
+    step = x1 - pv.x;
+  }
   for (double relax : {1.0, 0.5, 0.25}) {
     Position x;
     if (!place(v, ball, relax * step, x)) return cav.conclude(OpResult::kRejectedBoundary);

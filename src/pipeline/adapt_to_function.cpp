@@ -60,10 +60,19 @@ FunctionAdaptResult adapt_to_function(const Mesh& mesh, const PlanarFunction& f,
     s.flagged = fh.n_flagged;
     HessianMetricOptions mo = o.metric;
     if (target > 0) mo.target_elements = counts.request();
-    s.requested_elements = mo.target_elements;
-    const HessianMetricResult hm = hessian_metric_field(current, fh.hessians, mo);
-    s.metric_elements = hm.expected_elements;
-    res.last = adapt_to_metric<2>(current, hm.metric, "the metric of " + f.description, engine);
+    HessianMetricResult hm;
+    for (int attempt = 0;; ++attempt) {
+      s.requested_elements = mo.target_elements;
+      hm = hessian_metric_field(current, fh.hessians, mo);
+      s.metric_elements = hm.expected_elements;
+      res.last = adapt_to_metric<2>(current, hm.metric, "the metric of " + f.description, engine);
+      const double made = res.last.after.elements;
+      const bool redo = cycle == o.cycles && attempt == 0 && target > 0 && o.count_feedback &&
+                        std::fabs(made / target - 1.0) > o.last_cycle_count_tolerance;
+      if (!redo) break;
+      mo.target_elements *= target / made;
+      s.remade = true;
+    }
     current = std::move(res.last.mesh);
     res.metric = std::move(res.last.metric);
     s.elements = res.last.after.elements;
@@ -97,10 +106,10 @@ std::string cycle_line(const CycleStats& s) {
   char buf[320];
   std::snprintf(buf, sizeof buf,
                 "cycle %d: %ld elements, %ld vertices (metric %.0f for %.0f asked, %ld flagged), in band %.1f%%, "
-                "q min %.2f mean %.2f, error max %.3g L2 %.3g, %.2fs",
+                "q min %.2f mean %.2f, error max %.3g L2 %.3g, %.2fs%s",
                 s.cycle, static_cast<long>(s.elements), static_cast<long>(s.vertices), s.metric_elements,
                 s.requested_elements, static_cast<long>(s.flagged), 100.0 * s.in_band, s.q_min, s.q_mean,
-                s.error_max, s.error_l2, s.seconds);
+                s.error_max, s.error_l2, s.seconds, s.remade ? " (made twice for the count)" : "");
   return buf;
 }
 

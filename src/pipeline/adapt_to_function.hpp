@@ -38,6 +38,7 @@ struct CycleStats {
   double in_band = 0, q_min = 0, q_mean = 0;
   double error_max = 0, error_l2 = 0;  ///< interpolation error of f on the new mesh
   double seconds = 0;
+  bool remade = false;                 ///< made twice for the count (last_cycle_count_tolerance)
   std::string unmet;                   ///< the metric's or the engine's unmet targets, if any
 };
 
@@ -65,6 +66,12 @@ struct FunctionAdaptOptions {
   FunctionHessianOptions hessian;
   int cycles = 5;                 ///< ≥ 1
   bool count_feedback = true;     ///< ask for N / r (see above)
+  /// The last cycle is made once more, from the same mesh and Hessians, when its count misses
+  /// the target by more than this fraction, asking for target × (asked / made) of that cycle
+  /// (0: never). The feedback's ratio comes from the refining cycles (made/asked 1.2 on f2 from
+  /// 20x20), the last one mostly coarsens (1.1): it landed 9% under N from 20x20, 7–10% over
+  /// from 100x100. Made again with its own ratio it lands within about 3%.
+  double last_cycle_count_tolerance = 0.05;
   /// How each cycle's error is measured (a light rule: the loop only reports it).
   InterpolationErrorOptions cycle_error{6, 16, 24, 5, 1, true};
   /// Called after every cycle (the CLI prints one line each).
