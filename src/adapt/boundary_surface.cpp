@@ -36,17 +36,19 @@ struct SurfaceEdge {
   Index slot;
 };
 
-std::uint64_t edge_key(Index a, Index b) {
-  if (a > b) std::swap(a, b);
-  return static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32 | static_cast<std::uint32_t>(b);
-}
-
 /// True when face slot s traverses the edge from a to b (in its Simplex<3>::kFacet order).
 bool face_runs(const VolumeMesh& m, Index s, Index a, Index b) {
   const Index* p = &m.c2v[4 * static_cast<size_t>(s / 4)];
   for (int k = 0; k < 3; ++k)
     if (p[Simplex<3>::kFacet[s % 4][k]] == a && p[Simplex<3>::kFacet[s % 4][(k + 1) % 3]] == b) return true;
   return false;
+}
+
+/// Outward normal of face slot s (4t + i), not normalised (twice the area).
+Vec3 face_normal(const VolumeMesh& m, Index s) {
+  const Index* p = &m.c2v[4 * static_cast<size_t>(s / 4)];
+  const Vec3 a = m.point(p[Simplex<3>::kFacet[s % 4][0]]), b = m.point(p[Simplex<3>::kFacet[s % 4][1]]), c = m.point(p[Simplex<3>::kFacet[s % 4][2]]);
+  return cross(b - a, c - a);
 }
 
 /// Ridges of the surface (see the header): ref changes, folds, non-manifold surface edges.
@@ -66,7 +68,7 @@ void detect_ridges(VolumeMesh& m, const BoundaryOptions& opt) {
   for (size_t i = 0; i < se.size();) {
     size_t j = i + 1;
     while (j < se.size() && se[j].key == se[i].key) ++j;
-    const Index a = static_cast<Index>(se[i].key >> 32), b = static_cast<Index>(se[i].key & 0xffffffffu);
+    const Index a = key_first(se[i].key), b = key_second(se[i].key);
     bool ridge = j - i != 2;
     if (!ridge) {
       const Index s1 = se[i].slot, s2 = se[i + 1].slot;
@@ -83,13 +85,188 @@ void detect_ridges(VolumeMesh& m, const BoundaryOptions& opt) {
   }
 }
 
-}  // namespace
-
-Vec3 face_normal(const VolumeMesh& m, Index s) {
-  const Index* p = &m.c2v[4 * static_cast<size_t>(s / 4)];
-  const Vec3 a = m.point(p[Simplex<3>::kFacet[s % 4][0]]), b = m.point(p[Simplex<3>::kFacet[s % 4][1]]), c = m.point(p[Simplex<3>::kFacet[s % 4][2]]);
-  return cross(b - a, c - a);
+/// The (up to two) ridge neighbours of v, found in `ball` (the ball of v). Returns their count.
+int ridge_neighbours(const VolumeMesh& m, Index v, const Ball& ball, Index out[2]) {
+  int n = 0;
+  for (int k = 0; k < ball.size(); ++k) {
+    const Index* p = &m.c2v[4 * static_cast<size_t>(ball.cells[k])];
+    for (int i = 0; i < 4; ++i) {
+      const Index x = p[i];
+      if (x == v || (n > 0 && out[0] == x) || (n > 1 && out[1] == x)) continue;
+      if (is_ridge_edge(m, v, x)) {
+        if (n < 2) out[n] = x;
+        ++n;
+      }
+    }
+  }
+  return n;
 }
+
+/// Recomputes the normal (surface vertex), tangent (ridge vertex) and planar tag of boundary
+/// vertex v from the faces and ridge edges around it. `ball` is scratch.
+void update_surface_vertex(VolumeMesh& m, Index v, Ball& ball) {
+  double* nv = &m.vdir[3 * static_cast<size_t>(v)];
+  m.vtag[v] &= static_cast<std::uint8_t>(~kTagPlanar);
+  for (int k = 0; k < 3; ++k) nv[k] = 0.0;
+  if (is_fixed(m, v) || !(m.vtag[v] & kTagBoundary)) return;
+  m.gather_ball(v, ball);
+  if (m.vtag[v] & kTagRidge) {
+    Index r[2];
+    if (ridge_neighbours(m, v, ball, r) != 2) return;
+    bessel_tangent(m.point(r[0]), m.point(v), m.point(r[1])).store(nv);
+    return;
+  }
+  // The area-weighted mean of the face normals; interface faces are seen from both sides, so
+  // each is taken once and turned to agree with the sum so far.
+  Vec3 sum{{0, 0, 0}}, first{{0, 0, 0}};
+  bool planar = true, have_first = false;
+  for (int k = 0; k < ball.size(); ++k) {
+    const Index t = ball.cells[k];
+    for (int i = 0; i < 4; ++i) {
+      const Index s = 4 * t + i;
+      if (i == ball.local[k] || m.fref[s] == kNoFacet) continue;
+      if (m.c2c[s] != kNone && m.c2c[s] < s) continue;
+      Vec3 n = face_normal(m, s);
+      if (m.c2c[s] != kNone && dot(n, sum) < 0) n = -1.0 * n;
+      if (!have_first) {
+        first = n;
+        have_first = true;
+      } else if (norm(cross(n, first)) > kPlanarSine * norm(n) * norm(first) || dot(n, first) < 0) {
+        planar = false;
+      }
+      sum = sum + n;
+    }
+  }
+  if (!have_first) return;
+  unit(sum).store(nv);
+  if (planar) m.vtag[v] |= kTagPlanar;
+}
+
+/// Unit mean normal of the boundary faces containing the shell's edge (zero if none).
+Vec3 shell_boundary_normal(const VolumeMesh& m, const Shell& sh) {
+  Vec3 sum{{0, 0, 0}};
+  for (int k = 0; k < sh.size(); ++k) {
+    const Index t = sh.cells[k];
+    // the faces of tet k containing ab are opposite ring[k] and ring[k+1]
+    for (int e = 0; e < 2; ++e) {
+      const Index s = 4 * t + m.local_index(t, sh.ring_at(k + e));
+      if (m.fref[s] == kNoFacet) continue;
+      Vec3 n = unit(face_normal(m, s));
+      if (m.c2c[s] != kNone && dot(n, sum) < 0) n = -1.0 * n;
+      sum = sum + n;
+    }
+  }
+  return unit(sum);
+}
+
+/// The normal the surface reconstruction uses at end `a` of the surface edge of `shell`: the
+/// vertex normal of a surface vertex, else (ridge, corner) the mean normal of the faces on the
+/// edge.
+Vec3 edge_end_normal(const VolumeMesh& m, Index a, const Shell& sh) {
+  if (is_surface_vertex(m, a)) return m.direction(a);
+  return shell_boundary_normal(m, sh);
+}
+
+/// The point at parameter s ∈ [0, 1] from a to b on the ridge curve through ridge edge ab (exactly
+/// a + s (b − a) when straight).
+Vec3 ridge_curve_point(const VolumeMesh& m, Index a, Index b, double s) {
+  const Vec3 pa = m.point(a), pb = m.point(b);
+  const Vec3 chord = pb - pa;
+  const double len = norm(chord);
+  const Vec3 u = (1.0 / len) * chord;
+  // tangents oriented from a to b; a corner end has none
+  const bool ta_ok = is_ridge_vertex(m, a), tb_ok = is_ridge_vertex(m, b);
+  Vec3 ta = ta_ok ? m.direction(a) : u, tb = tb_ok ? m.direction(b) : u;
+  if (dot(ta, u) < 0) ta = -1.0 * ta;
+  if (dot(tb, u) < 0) tb = -1.0 * tb;
+  const double sa = norm(cross(ta, u)), sb = norm(cross(tb, u));
+  if (sa <= kStraightSine && sb <= kStraightSine) {
+    return pa + s * chord;
+  }
+  // At a corner, reflect the other end's tangent about the chord: a symmetric arc.
+  auto reflect = [&](const Vec3& t) { return 2.0 * dot(t, u) * u - t; };
+  if (!ta_ok && tb_ok) ta = reflect(tb);
+  if (!tb_ok && ta_ok) tb = reflect(ta);
+  const double s2 = s * s, s3 = s2 * s;
+  const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
+  return h00 * pa + (h10 * len) * ta + h01 * pb + (h11 * len) * tb;
+}
+
+/// The point at s from a to b on the PN curve of a smooth surface edge with unit normals na, nb
+/// at its ends; the chord point when both normals are square to the chord (planar surface).
+Vec3 surface_curve_point(const Vec3& a, const Vec3& b, const Vec3& na, const Vec3& nb, double s) {
+  const Vec3 e = b - a;
+  const double len = norm(e);
+  const double wa = dot(e, na), wb = -dot(e, nb);
+  if (std::fabs(wa) <= kStraightSine * len && std::fabs(wb) <= kStraightSine * len) {
+    return a + s * e;
+  }
+  // PN edge curve: the cubic Bézier with inner control points on the tangent planes.
+  const Vec3 c1 = (1.0 / 3.0) * (2.0 * a + b - wa * na);
+  const Vec3 c2 = (1.0 / 3.0) * (2.0 * b + a - wb * nb);
+  const double r = 1 - s;
+  return (r * r * r) * a + (3 * r * r * s) * c1 + (3 * r * s * s) * c2 + (s * s * s) * b;
+}
+
+/// The point of the PN triangle patch over (p0, p1, p2) with unit normals n0, n1, n2 at
+/// barycentric coordinates (w0, w1, w2).
+Vec3 pn_patch_point(const Vec3 p[3], const Vec3 n[3], const double w[3]) {
+  // control point next to p[i] towards p[j]: (2 p_i + p_j − ((p_j − p_i)·n_i) n_i) / 3
+  auto c = [&](int i, int j) { return (1.0 / 3.0) * (2.0 * p[i] + p[j] - dot(p[j] - p[i], n[i]) * n[i]); };
+  const Vec3 b01 = c(0, 1), b10 = c(1, 0), b12 = c(1, 2), b21 = c(2, 1), b20 = c(2, 0), b02 = c(0, 2);
+  const Vec3 e = (1.0 / 6.0) * (b01 + b10 + b12 + b21 + b20 + b02);
+  const Vec3 v = (1.0 / 3.0) * (p[0] + p[1] + p[2]);
+  const Vec3 centre = e + 0.5 * (e - v);
+  const double u0 = w[0], u1 = w[1], u2 = w[2];
+  return (u0 * u0 * u0) * p[0] + (u1 * u1 * u1) * p[1] + (u2 * u2 * u2) * p[2] +
+         (3 * u0 * u0 * u1) * b01 + (3 * u0 * u1 * u1) * b10 + (3 * u1 * u1 * u2) * b12 +
+         (3 * u1 * u2 * u2) * b21 + (3 * u2 * u2 * u0) * b20 + (3 * u2 * u0 * u0) * b02 + (6 * u0 * u1 * u2) * centre;
+}
+
+/// Projects the displacement d of surface vertex v onto the plane of normal n. When n is an
+/// axis direction (two components exactly zero), that coordinate of d is set exactly to zero.
+Vec3 tangential_part(const Vec3& d, const Vec3& n) {
+  Vec3 r = d;
+  for (int k = 0; k < 3; ++k)
+    if (n[(k + 1) % 3] == 0.0 && n[(k + 2) % 3] == 0.0) {
+      r[k] = 0.0;  // an axis-aligned plane: leave that coordinate exactly as it is
+      return r;
+    }
+  const double nn = dot(n, n);
+  return nn > 0 ? d - (dot(d, n) / nn) * n : d;
+}
+
+/// The point of the PN surface over the faces around v (v at its old place) that lies along the
+/// normal of the face containing the tangential trial point y. False when y leaves the faces.
+bool lift_to_surface(const VolumeMesh& m, const Ball& ball, const Vec3& y, Vec3& out) {
+  for (int k = 0; k < ball.size(); ++k) {
+    const Index t = ball.cells[k];
+    for (int i = 0; i < 4; ++i) {
+      const Index s = 4 * t + i;
+      if (i == ball.local[k] || m.fref[s] == kNoFacet) continue;
+      const Index* p = m.cell(t);
+      Vec3 q[3], nq[3];
+      for (int j = 0; j < 3; ++j) q[j] = m.point(p[Simplex<3>::kFacet[i][j]]);
+      const Vec3 n = cross(q[1] - q[0], q[2] - q[0]);
+      const double nn = dot(n, n);
+      if (!(nn > 0)) continue;
+      double w[3];
+      for (int j = 0; j < 3; ++j) w[j] = dot(cross(q[(j + 1) % 3] - y, q[(j + 2) % 3] - y), n) / nn;
+      if (w[0] < -1e-12 || w[1] < -1e-12 || w[2] < -1e-12) continue;
+      const Vec3 un = (1.0 / std::sqrt(nn)) * n;
+      for (int j = 0; j < 3; ++j) {
+        const Index x = p[Simplex<3>::kFacet[i][j]];
+        nq[j] = is_surface_vertex(m, x) ? m.direction(x) : un;
+        if (dot(nq[j], un) < 0) nq[j] = -1.0 * nq[j];
+      }
+      out = pn_patch_point(q, nq, w);
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
 
 void classify_boundary(VolumeMesh& m, const BoundaryOptions& opt) {
   const Index nv = m.vertex_capacity();
@@ -132,134 +309,9 @@ void classify_boundary(VolumeMesh& m, const BoundaryOptions& opt) {
   }
 }
 
-int ridge_neighbours(const VolumeMesh& m, Index v, const Ball& ball, Index out[2]) {
-  int n = 0;
-  for (int k = 0; k < ball.size(); ++k) {
-    const Index* p = &m.c2v[4 * static_cast<size_t>(ball.cells[k])];
-    for (int i = 0; i < 4; ++i) {
-      const Index x = p[i];
-      if (x == v || (n > 0 && out[0] == x) || (n > 1 && out[1] == x)) continue;
-      if (is_ridge_edge(m, v, x)) {
-        if (n < 2) out[n] = x;
-        ++n;
-      }
-    }
-  }
-  return n;
-}
 
-void update_surface_vertex(VolumeMesh& m, Index v, Ball& ball) {
-  double* nv = &m.vdir[3 * static_cast<size_t>(v)];
-  m.vtag[v] &= static_cast<std::uint8_t>(~kTagPlanar);
-  for (int k = 0; k < 3; ++k) nv[k] = 0.0;
-  if (is_fixed(m, v) || !(m.vtag[v] & kTagBoundary)) return;
-  m.gather_ball(v, ball);
-  if (m.vtag[v] & kTagRidge) {
-    Index r[2];
-    if (ridge_neighbours(m, v, ball, r) != 2) return;
-    bessel_tangent(m.point(r[0]), m.point(v), m.point(r[1])).store(nv);
-    return;
-  }
-  // The area-weighted mean of the face normals; interface faces are seen from both sides, so
-  // each is taken once and turned to agree with the sum so far.
-  Vec3 sum{{0, 0, 0}}, first{{0, 0, 0}};
-  bool planar = true, have_first = false;
-  for (int k = 0; k < ball.size(); ++k) {
-    const Index t = ball.cells[k];
-    for (int i = 0; i < 4; ++i) {
-      const Index s = 4 * t + i;
-      if (i == ball.local[k] || m.fref[s] == kNoFacet) continue;
-      if (m.c2c[s] != kNone && m.c2c[s] < s) continue;
-      Vec3 n = face_normal(m, s);
-      if (m.c2c[s] != kNone && dot(n, sum) < 0) n = -1.0 * n;
-      if (!have_first) {
-        first = n;
-        have_first = true;
-      } else if (norm(cross(n, first)) > kPlanarSine * norm(n) * norm(first) || dot(n, first) < 0) {
-        planar = false;
-      }
-      sum = sum + n;
-    }
-  }
-  if (!have_first) return;
-  unit(sum).store(nv);
-  if (planar) m.vtag[v] |= kTagPlanar;
-}
 
-Vec3 shell_boundary_normal(const VolumeMesh& m, const Shell& sh) {
-  Vec3 sum{{0, 0, 0}};
-  for (int k = 0; k < sh.size(); ++k) {
-    const Index t = sh.cells[k];
-    // the faces of tet k containing ab are opposite ring[k] and ring[k+1]
-    for (int e = 0; e < 2; ++e) {
-      const Index s = 4 * t + m.local_index(t, sh.ring_at(k + e));
-      if (m.fref[s] == kNoFacet) continue;
-      Vec3 n = unit(face_normal(m, s));
-      if (m.c2c[s] != kNone && dot(n, sum) < 0) n = -1.0 * n;
-      sum = sum + n;
-    }
-  }
-  return unit(sum);
-}
 
-Vec3 edge_end_normal(const VolumeMesh& m, Index a, const Shell& sh) {
-  if (is_surface_vertex(m, a)) return m.direction(a);
-  return shell_boundary_normal(m, sh);
-}
-
-Vec3 ridge_curve_point(const VolumeMesh& m, Index a, Index b, double s, bool* straight) {
-  const Vec3 pa = m.point(a), pb = m.point(b);
-  const Vec3 chord = pb - pa;
-  const double len = norm(chord);
-  const Vec3 u = (1.0 / len) * chord;
-  // tangents oriented from a to b; a corner end has none
-  const bool ta_ok = is_ridge_vertex(m, a), tb_ok = is_ridge_vertex(m, b);
-  Vec3 ta = ta_ok ? m.direction(a) : u, tb = tb_ok ? m.direction(b) : u;
-  if (dot(ta, u) < 0) ta = -1.0 * ta;
-  if (dot(tb, u) < 0) tb = -1.0 * tb;
-  const double sa = norm(cross(ta, u)), sb = norm(cross(tb, u));
-  if (sa <= kStraightSine && sb <= kStraightSine) {
-    if (straight) *straight = true;
-    return pa + s * chord;
-  }
-  if (straight) *straight = false;
-  // At a corner, reflect the other end's tangent about the chord: a symmetric arc.
-  auto reflect = [&](const Vec3& t) { return 2.0 * dot(t, u) * u - t; };
-  if (!ta_ok && tb_ok) ta = reflect(tb);
-  if (!tb_ok && ta_ok) tb = reflect(ta);
-  const double s2 = s * s, s3 = s2 * s;
-  const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-  return h00 * pa + (h10 * len) * ta + h01 * pb + (h11 * len) * tb;
-}
-
-Vec3 surface_curve_point(const Vec3& a, const Vec3& b, const Vec3& na, const Vec3& nb, double s, bool* straight) {
-  const Vec3 e = b - a;
-  const double len = norm(e);
-  const double wa = dot(e, na), wb = -dot(e, nb);
-  if (std::fabs(wa) <= kStraightSine * len && std::fabs(wb) <= kStraightSine * len) {
-    if (straight) *straight = true;
-    return a + s * e;
-  }
-  if (straight) *straight = false;
-  // PN edge curve: the cubic Bézier with inner control points on the tangent planes.
-  const Vec3 c1 = (1.0 / 3.0) * (2.0 * a + b - wa * na);
-  const Vec3 c2 = (1.0 / 3.0) * (2.0 * b + a - wb * nb);
-  const double r = 1 - s;
-  return (r * r * r) * a + (3 * r * r * s) * c1 + (3 * r * s * s) * c2 + (s * s * s) * b;
-}
-
-Vec3 pn_patch_point(const Vec3 p[3], const Vec3 n[3], const double w[3]) {
-  // control point next to p[i] towards p[j]: (2 p_i + p_j − ((p_j − p_i)·n_i) n_i) / 3
-  auto c = [&](int i, int j) { return (1.0 / 3.0) * (2.0 * p[i] + p[j] - dot(p[j] - p[i], n[i]) * n[i]); };
-  const Vec3 b01 = c(0, 1), b10 = c(1, 0), b12 = c(1, 2), b21 = c(2, 1), b20 = c(2, 0), b02 = c(0, 2);
-  const Vec3 e = (1.0 / 6.0) * (b01 + b10 + b12 + b21 + b20 + b02);
-  const Vec3 v = (1.0 / 3.0) * (p[0] + p[1] + p[2]);
-  const Vec3 centre = e + 0.5 * (e - v);
-  const double u0 = w[0], u1 = w[1], u2 = w[2];
-  return (u0 * u0 * u0) * p[0] + (u1 * u1 * u1) * p[1] + (u2 * u2 * u2) * p[2] +
-         (3 * u0 * u0 * u1) * b01 + (3 * u0 * u1 * u1) * b10 + (3 * u1 * u1 * u2) * b12 +
-         (3 * u1 * u2 * u2) * b21 + (3 * u2 * u2 * u0) * b20 + (3 * u2 * u0 * u0) * b02 + (6 * u0 * u1 * u2) * centre;
-}
 
 double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   // Ericson, Real-Time Collision Detection §5.1.5: the closest point by Voronoi regions.
@@ -283,50 +335,6 @@ double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, cons
   return norm(p - (a + (vb * denom) * ab + (vc * denom) * ac));
 }
 
-Vec3 tangential_part(const Vec3& d, const Vec3& n) {
-  Vec3 r = d;
-  for (int k = 0; k < 3; ++k)
-    if (n[(k + 1) % 3] == 0.0 && n[(k + 2) % 3] == 0.0) {
-      r[k] = 0.0;  // an axis-aligned plane: leave that coordinate exactly as it is
-      return r;
-    }
-  const double nn = dot(n, n);
-  return nn > 0 ? d - (dot(d, n) / nn) * n : d;
-}
-
-namespace {
-
-/// The point of the PN surface over the faces around v (v at its old place) that lies along the
-/// normal of the face containing the tangential trial point y. False when y leaves the faces.
-bool lift_to_surface(const VolumeMesh& m, const Ball& ball, const Vec3& y, Vec3& out) {
-  for (int k = 0; k < ball.size(); ++k) {
-    const Index t = ball.cells[k];
-    for (int i = 0; i < 4; ++i) {
-      const Index s = 4 * t + i;
-      if (i == ball.local[k] || m.fref[s] == kNoFacet) continue;
-      const Index* p = m.cell(t);
-      Vec3 q[3], nq[3];
-      for (int j = 0; j < 3; ++j) q[j] = m.point(p[Simplex<3>::kFacet[i][j]]);
-      const Vec3 n = cross(q[1] - q[0], q[2] - q[0]);
-      const double nn = dot(n, n);
-      if (!(nn > 0)) continue;
-      double w[3];
-      for (int j = 0; j < 3; ++j) w[j] = dot(cross(q[(j + 1) % 3] - y, q[(j + 2) % 3] - y), n) / nn;
-      if (w[0] < -1e-12 || w[1] < -1e-12 || w[2] < -1e-12) continue;
-      const Vec3 un = (1.0 / std::sqrt(nn)) * n;
-      for (int j = 0; j < 3; ++j) {
-        const Index x = p[Simplex<3>::kFacet[i][j]];
-        nq[j] = is_surface_vertex(m, x) ? m.direction(x) : un;
-        if (dot(nq[j], un) < 0) nq[j] = -1.0 * nq[j];
-      }
-      out = pn_patch_point(q, nq, w);
-      return true;
-    }
-  }
-  return false;
-}
-
-}  // namespace
 
 Vec3 BoundaryRules<3, 3>::split_point(const Shell& sh, const Vec3& pa, const Vec3& pb, double s) const {
   const Vec3 chord = pa + s * (pb - pa);
@@ -388,5 +396,7 @@ int BoundaryRules<3, 3>::move_directions(Index v, const Sym3& metric, Vec3* dirs
   }
   return n;
 }
+
+void BoundaryRules<3, 3>::refresh(Index v) { update_surface_vertex(m_, v, ball_); }
 
 }  // namespace aniso

@@ -46,11 +46,6 @@ inline bool is_ridge_edge(const VolumeMesh& mesh, Index a, Index b) {
   const EdgeInfo* e = mesh.edges.find(a, b);
   return e && (e->tag & kTagRidgeEntity);
 }
-inline bool is_required_edge(const VolumeMesh& mesh, Index a, Index b) {
-  const EdgeInfo* e = mesh.edges.find(a, b);
-  return e && (e->tag & kTagRequiredEntity);
-}
-
 /// Exactly coplanar points: the cheap test of a shared coordinate (axis-aligned planes, the
 /// common case on boxes, where orient3d would take its slow exact path to prove 0), then
 /// orient3d.
@@ -60,43 +55,8 @@ inline bool coplanar(const double* a, const double* b, const double* c, const do
   return orient3d(a, b, c, d) == 0;
 }
 
-/// Outward normal of face slot s (4t + i), not normalised (twice the area).
-Vec3 face_normal(const VolumeMesh& mesh, Index slot);
-
-/// Recomputes the normal (surface vertex), tangent (ridge vertex) and planar tag of boundary
-/// vertex v from the faces and ridge edges around it. `ball` is scratch.
-void update_surface_vertex(VolumeMesh& mesh, Index v, Ball& ball);
-
-/// The (up to two) ridge neighbours of v, found in `ball` (the ball of v). Returns their count.
-int ridge_neighbours(const VolumeMesh& mesh, Index v, const Ball& ball, Index out[2]);
-
-/// Unit mean normal of the boundary faces containing the shell's edge (zero if none).
-Vec3 shell_boundary_normal(const VolumeMesh& mesh, const Shell& shell);
-
-/// The normal the surface reconstruction uses at end `a` of the surface edge of `shell`: the
-/// vertex normal of a surface vertex, else (ridge, corner) the mean normal of the faces on the
-/// edge.
-Vec3 edge_end_normal(const VolumeMesh& mesh, Index a, const Shell& shell);
-
-/// The point at parameter s ∈ [0, 1] from a to b on the ridge curve through ridge edge ab.
-/// `straight` (optional) tells whether the chord was used (exactly a + s (b − a)).
-Vec3 ridge_curve_point(const VolumeMesh& mesh, Index a, Index b, double s, bool* straight = nullptr);
-
-/// The point at s from a to b on the PN curve of a smooth surface edge with unit normals na, nb
-/// at its ends; the chord point when both normals are square to the chord (planar surface).
-Vec3 surface_curve_point(const Vec3& a, const Vec3& b, const Vec3& na, const Vec3& nb, double s,
-                         bool* straight = nullptr);
-
-/// The point of the PN triangle patch over (p0, p1, p2) with unit normals n0, n1, n2 at
-/// barycentric coordinates (w0, w1, w2).
-Vec3 pn_patch_point(const Vec3 p[3], const Vec3 n[3], const double w[3]);
-
 /// Distance from p to the triangle (a, b, c).
 double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
-
-/// Projects the displacement d of surface vertex v onto the plane of normal n. When n is an
-/// axis direction (two components exactly zero), that coordinate of d is set exactly to zero.
-Vec3 tangential_part(const Vec3& d, const Vec3& n);
 
 template <>
 class BoundaryRules<3, 3> {
@@ -122,7 +82,9 @@ class BoundaryRules<3, 3> {
   /// A ridge vertex: its tangent; a surface vertex: the metric's principal axes (in `metric`)
   /// projected onto the tangent plane.
   int move_directions(Index v, const Sym3& metric, Vec3* dirs) const;
-  void refresh(Index v) { update_surface_vertex(m_, v, ball_); }
+  /// Recomputes the normal (surface vertex), tangent (ridge vertex) and planar tag of boundary
+  /// vertex v from the faces and ridge edges around it.
+  void refresh(Index v);
 
  private:
   VolumeMesh& m_;

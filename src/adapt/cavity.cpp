@@ -6,16 +6,6 @@
 
 namespace aniso {
 
-namespace {
-template <int D>
-std::array<Index, D> sorted_facet_key(const Index* cell, int facet) {
-  std::array<Index, D> k;
-  for (int j = 0; j < D; ++j) k[j] = cell[Simplex<D>::kFacet[facet][j]];
-  std::sort(k.begin(), k.end());
-  return k;
-}
-}  // namespace
-
 template <int D, int A>
 void replace_cavity(SimplexMesh<D, A>& m, const std::vector<Index>& old_cells, const std::vector<NewCell<D>>& fresh,
                     const std::vector<NewFacet<D>>& new_facets, ReplaceScratch<D>& sc) {
@@ -27,14 +17,14 @@ void replace_cavity(SimplexMesh<D, A>& m, const std::vector<Index>& old_cells, c
     for (int i = 0; i <= D; ++i) {
       const Index s = (D + 1) * c + i, nb = m.c2c[s];
       if (nb != kNone && in_cavity(slot_cell<D>(nb))) continue;
-      sc.outer.push_back({sorted_facet_key<D>(m.cell(c), i), nb, m.fref[s], m.ftag[s], false});
+      sc.outer.push_back({sorted_facet<D>(m.cell(c), Simplex<D>::kFacet[i]), nb, m.fref[s], m.ftag[s], false});
     }
   for (Index c : old_cells) m.kill_cell(c);
   for (const NewCell<D>& nc : fresh) {
     const Index c = m.new_cell(nc.v.data(), nc.ref);
     for (int i = 0; i <= D; ++i) {
       const Index s = (D + 1) * c + i;
-      const auto key = sorted_facet_key<D>(nc.v.data(), i);
+      const auto key = sorted_facet<D>(nc.v.data(), Simplex<D>::kFacet[i]);
       bool done = false;
       for (auto& f : sc.outer)
         if (!f.used && f.key == key) {

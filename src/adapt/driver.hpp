@@ -39,42 +39,6 @@ struct Stamps {
   std::uint32_t split = 0, collapse = 0, swap = 0, smooth = 0, quality = 0, length = 0;
 };
 
-inline std::uint64_t edge_key(Index a, Index b) {
-  if (a > b) std::swap(a, b);
-  return static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32 | static_cast<std::uint32_t>(b);
-}
-inline Index key_first(std::uint64_t k) { return static_cast<Index>(k >> 32); }
-inline Index key_second(std::uint64_t k) { return static_cast<Index>(k & 0xffffffffu); }
-
-/// Calls visit(a, b, c, e) once for every edge of the cells changed since `since` that pass
-/// `take(c)`, with c a cell holding it and e its local edge. In 2D an edge is a facet, shared by
-/// two cells at most: it is taken from its lower slot when both qualify (no sort). In 3D an
-/// edge lies in any number of cells: the edges are collected, sorted and made unique (`keys`).
-template <class Mesh, class Take, class Visit>
-void for_each_changed_edge(const Mesh& m, std::uint32_t since, Take take, Visit visit, std::vector<std::uint64_t>& keys) {
-  constexpr int D = Mesh::kDim;
-  if constexpr (D == 2) {
-    for (Index c = 0; c < m.cell_capacity(); ++c) {
-      if (!m.alive_cell(c) || !m.changed_since(c, since) || !take(c)) continue;
-      for (int e = 0; e < 3; ++e) {
-        const Index s = 3 * c + e, nb = m.c2c[s];
-        if (nb != kNone && nb < s && m.changed_since(slot_cell<2>(nb), since) && take(slot_cell<2>(nb))) continue;
-        visit(m.cell(c)[Simplex<2>::kEdge[e][0]], m.cell(c)[Simplex<2>::kEdge[e][1]], c, e);
-      }
-    }
-  } else {
-    keys.clear();
-    for (Index c = 0; c < m.cell_capacity(); ++c) {
-      if (!m.alive_cell(c) || !m.changed_since(c, since) || !take(c)) continue;
-      const Index* p = m.cell(c);
-      for (const auto& e : Simplex<D>::kEdge) keys.push_back(edge_key(p[e[0]], p[e[1]]));
-    }
-    std::sort(keys.begin(), keys.end());
-    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-    for (std::uint64_t k : keys) visit(key_first(k), key_second(k), kNone, -1);
-  }
-}
-
 /// The edges of the cells changed since `since` whose model length passes `keep`, each once
 /// (a < b), sorted by length: longest first when `longest_first`, else shortest first (ties in
 /// the order of collection, so that runs are reproducible). `maybe(la, lb)` is a cheap pre-test
@@ -119,6 +83,17 @@ void collect_edges(Engine& eng, std::uint32_t since, Maybe maybe, Keep keep, boo
   std::stable_sort(cand.begin(), cand.end(), [&](const EdgeCandidate& x, const EdgeCandidate& y) {
     return longest_first ? x.length > y.length : x.length < y.length;
   });
+}
+
+/// The collapse of edge ab in the direction that leaves the better worst quality, among those
+/// that apply and leave more than `above`; nullptr when neither does.
+template <class Engine, class Buf>
+typename Engine::CavityT* better_collapse(Engine& eng, Index a, Index b, double above, Buf& buf) {
+  auto& ab = eng.evaluate_collapse(a, b, buf.first);
+  auto& ba = eng.evaluate_collapse(b, a, buf.second);
+  const bool ok_a = ab.applicable() && ab.quality > above, ok_b = ba.applicable() && ba.quality > above;
+  if (!ok_a && !ok_b) return nullptr;
+  return ok_a && (!ok_b || ab.quality >= ba.quality) ? &ab : &ba;
 }
 
 /// One round of splits of the edges longer than the limit, longest first (see
@@ -174,14 +149,12 @@ long collapse_round(Engine& eng, std::uint32_t& since, OpCounts& counts, Buf& bu
   for (const EdgeCandidate& c : buf.cand) {
     if (!m.alive_vertex(c.a) || !m.alive_vertex(c.b)) continue;
     if (eng.length(c.a, c.b) >= limit) continue;  // an end moved since (or the edge is gone)
-    auto& ab = eng.evaluate_collapse(c.a, c.b, buf.first);
-    auto& ba = eng.evaluate_collapse(c.b, c.a, buf.second);
-    OpResult r = ab.outcome;
-    if (ab.applicable() && (!ba.applicable() || ab.quality >= ba.quality))
-      r = eng.commit(ab);
-    else if (ba.applicable())
-      r = eng.commit(ba);
-    else if (opt.merge && (ab.outcome == OpResult::kRejectedLength || ba.outcome == OpResult::kRejectedLength) &&
+    auto* best = better_collapse(eng, c.a, c.b, -1e300, buf);
+    OpResult r = buf.first.outcome;  // why a → b was refused, unless something below applies
+    if (best)
+      r = eng.commit(*best);
+    else if (opt.merge &&
+             (buf.first.outcome == OpResult::kRejectedLength || buf.second.outcome == OpResult::kRejectedLength) &&
              eng.evaluate_merge(c.a, c.b, buf.first).applicable())
       r = eng.commit(buf.first);  // both ends into the midpoint
     else if (opt.short_swap_keep > 0 && eng.swap_short_edge(c.a, c.b, opt.short_swap_keep) == OpResult::kApplied)
@@ -190,6 +163,19 @@ long collapse_round(Engine& eng, std::uint32_t& since, OpCounts& counts, Buf& bu
     if (r == OpResult::kApplied) ++applied;
   }
   return applied;
+}
+
+/// 3D: the first 2 → 3 swap of an interior face of c that applies (c is then gone).
+template <class Engine>
+bool swap_a_face(Engine& eng, Index c, OpCounts& counts) {
+  const auto& m = eng.mesh();
+  for (int f = 0; f < 4; ++f) {
+    if (m.c2c[4 * c + f] == kNone || m.is_boundary_facet(4 * c + f)) continue;
+    const OpResult r = eng.swap_face(c, f);
+    counts.add(r);
+    if (r == OpResult::kApplied) return true;
+  }
+  return false;
 }
 
 /// Swap rounds over the cells changed since the last round that are worse than `below`: their
@@ -216,15 +202,7 @@ long swap_rounds(Engine& eng, std::uint32_t& since, OpCounts& counts, int max_ro
       for (Index c = 0; c < m.cell_capacity(); ++c) {
         // cells made in this round carry `start`: they wait for the next round
         if (!m.alive_cell(c) || !m.changed_since(c, since) || m.changed_since(c, start) || !poor(c)) continue;
-        for (int f = 0; f < 4; ++f) {
-          if (m.c2c[4 * c + f] == kNone || m.is_boundary_facet(4 * c + f)) continue;
-          const OpResult r = eng.swap_face(c, f);
-          counts.add(r);
-          if (r == OpResult::kApplied) {
-            ++applied;
-            break;  // c is gone
-          }
-        }
+        applied += swap_a_face(eng, c, counts);
       }
     }
     since = start;
@@ -255,6 +233,19 @@ void changed_vertices(Engine& eng, std::uint32_t since, double below, Buf& buf) 
   }
 }
 
+/// move(v) for each vertex still there; the number applied.
+template <class Engine, class Move>
+long move_each(Engine& eng, const std::vector<Index>& verts, OpCounts& counts, Move move) {
+  long applied = 0;
+  for (Index v : verts) {
+    if (!eng.mesh().alive_vertex(v)) continue;
+    const OpResult r = move(v);
+    counts.add(r);
+    applied += r == OpResult::kApplied;
+  }
+  return applied;
+}
+
 /// One smoothing sweep over the vertices of the cells changed since the last sweep (with
 /// `below` ≤ 1, only those of cells worse than `below`).
 template <class Engine, class Buf>
@@ -263,14 +254,7 @@ long smooth_sweep(Engine& eng, SmoothGoal goal, std::uint32_t& since, OpCounts& 
   const std::uint32_t start = m.next_stamp();
   changed_vertices(eng, since, below, buf);
   since = start;
-  long applied = 0;
-  for (Index v : buf.verts) {
-    if (!m.alive_vertex(v)) continue;
-    const OpResult r = eng.smooth_vertex(v, goal);
-    counts.add(r);
-    applied += r == OpResult::kApplied;
-  }
-  return applied;
+  return move_each(eng, buf.verts, counts, [&](Index v) { return eng.smooth_vertex(v, goal); });
 }
 
 /// Compass-search length optimisation of the ends of the edges still out of the band, in the
@@ -318,13 +302,7 @@ long sliver_round(Engine& eng, double below, OpCounts& swaps, OpCounts& smooths,
       swaps.add(r);
       if ((done = r == OpResult::kApplied)) break;
     }
-    if constexpr (D == 3)
-      for (int f = 0; f < 4 && !done; ++f) {
-        if (m.c2c[4 * c + f] == kNone || m.is_boundary_facet(4 * c + f)) continue;
-        const OpResult r = eng.swap_face(c, f);
-        swaps.add(r);
-        done = r == OpResult::kApplied;
-      }
+    if constexpr (D == 3) done = done || swap_a_face(eng, c, swaps);
     for (int i = 0; i <= D && !done; ++i) {
       const OpResult r = eng.optimize_vertex(p[i], SmoothGoal::kQuality);
       smooths.add(r);
@@ -341,13 +319,8 @@ long sliver_round(Engine& eng, double below, OpCounts& swaps, OpCounts& smooths,
           best = e;
         }
       }
-      const Index a = p[Simplex<D>::kEdge[best][0]], b = p[Simplex<D>::kEdge[best][1]];
-      const double q = eng.quality(c);
-      auto& ab = eng.evaluate_collapse(a, b, buf.first);
-      auto& ba = eng.evaluate_collapse(b, a, buf.second);
-      const bool ok_a = ab.applicable() && ab.quality > q, ok_b = ba.applicable() && ba.quality > q;
-      if (ok_a || ok_b) {
-        collapses.add(eng.commit(ok_a && (!ok_b || ab.quality >= ba.quality) ? ab : ba));
+      if (auto* cav = better_collapse(eng, p[Simplex<D>::kEdge[best][0]], p[Simplex<D>::kEdge[best][1]], eng.quality(c), buf)) {
+        collapses.add(eng.commit(*cav));
         done = true;
       }
     }
@@ -361,13 +334,7 @@ template <class Engine, class Buf>
 long optimize_worst(Engine& eng, double below, OpCounts& counts, Buf& buf) {
   eng.mesh().next_stamp();
   changed_vertices(eng, 0, below, buf);
-  long applied = 0;
-  for (Index v : buf.verts) {
-    const OpResult r = eng.optimize_vertex(v, SmoothGoal::kQuality);
-    counts.add(r);
-    applied += r == OpResult::kApplied;
-  }
-  return applied;
+  return move_each(eng, buf.verts, counts, [&](Index v) { return eng.optimize_vertex(v, SmoothGoal::kQuality); });
 }
 
 }  // namespace phases

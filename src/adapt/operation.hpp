@@ -20,11 +20,6 @@ struct OpCounts {
   std::array<long, static_cast<int>(OpResult::kCount)> n{};
   void add(OpResult r) { ++n[static_cast<int>(r)]; }
   long applied() const { return n[0]; }
-  long rejected() const {
-    long s = 0;
-    for (int i = 1; i < static_cast<int>(OpResult::kCount); ++i) s += n[i];
-    return s;
-  }
 };
 
 }  // namespace aniso

@@ -11,6 +11,9 @@
 ///   kApexFacet[i]  the same vertices ordered so that (kApexFacet[i], i) has the cell's own
 ///                  orientation (the facet "seen from" vertex i);
 ///   kEdge[e]       the local vertex pairs of the D(D+1)/2 edges (in 2D, edge e is side e).
+#include <algorithm>
+#include <array>
+
 #include "core/types.hpp"
 
 namespace aniso {
@@ -54,6 +57,15 @@ constexpr bool even_permutation(const int* p) {
   for (int i = 0; i <= D; ++i)
     for (int j = i + 1; j <= D; ++j) inv += p[i] > p[j];
   return (inv & 1) == 0;
+}
+
+/// The vertices v[local[0..D-1]] sorted: a facet's key, whatever its orientation.
+template <int D>
+std::array<Index, D> sorted_facet(const Index* v, const int* local) {
+  std::array<Index, D> k;
+  for (int i = 0; i < D; ++i) k[i] = v[local[i]];
+  std::sort(k.begin(), k.end());
+  return k;
 }
 
 }  // namespace aniso

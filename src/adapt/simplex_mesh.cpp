@@ -16,40 +16,23 @@ namespace {
 template <int D>
 using FacetKey = std::array<Index, D>;
 
-template <int D>
-FacetKey<D> sorted_key(const Index* v, const int* local) {
-  FacetKey<D> k;
-  for (int i = 0; i < D; ++i) k[i] = v[local[i]];
-  std::sort(k.begin(), k.end());
-  return k;
-}
-
-/// The input's facets: edges of a triangle mesh, triangles of a tetrahedral one.
-template <int D>
-const std::vector<Index>& listed_facets(const Mesh& mesh) { return D == 2 ? mesh.edges : mesh.triangles; }
-template <int D>
-const std::vector<int>& listed_facet_refs(const Mesh& mesh) { return D == 2 ? mesh.edge_ref : mesh.triangle_ref; }
-template <int D>
-const std::vector<std::uint8_t>& listed_facet_tags(const Mesh& mesh) {
-  return D == 2 ? mesh.edge_tags : mesh.triangle_tags;
-}
-
 /// Attaches the input's listed facets to the cell facets they lie on (both sides of an
 /// interface); unlisted boundary facets get ref 0. The same facet listed twice: the first wins.
 template <int D, int A>
 void attach_facets(const Mesh& mesh, SimplexMesh<D, A>& m) {
-  const std::vector<Index>& facets = listed_facets<D>(mesh);
-  const std::vector<int>& refs = listed_facet_refs<D>(mesh);
-  const std::vector<std::uint8_t>& tags = listed_facet_tags<D>(mesh);
+  // the input's facets: edges of a triangle mesh, triangles of a tetrahedral one
+  const std::vector<Index>& facets = D == 2 ? mesh.edges : mesh.triangles;
+  const std::vector<int>& refs = D == 2 ? mesh.edge_ref : mesh.triangle_ref;
+  const std::vector<std::uint8_t>& tags = D == 2 ? mesh.edge_tags : mesh.triangle_tags;
   static constexpr int kIdentity[3] = {0, 1, 2};
   std::vector<std::pair<FacetKey<D>, Index>> listed;
   listed.reserve(refs.size());
-  for (size_t f = 0; f < refs.size(); ++f) listed.push_back({sorted_key<D>(&facets[D * f], kIdentity), static_cast<Index>(f)});
+  for (size_t f = 0; f < refs.size(); ++f) listed.push_back({sorted_facet<D>(&facets[D * f], kIdentity), static_cast<Index>(f)});
   std::stable_sort(listed.begin(), listed.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   for (Index c = 0; c < m.cell_capacity(); ++c)
     for (int i = 0; i <= D; ++i) {
       const Index s = (D + 1) * c + i;
-      const FacetKey<D> key = sorted_key<D>(m.cell(c), Simplex<D>::kFacet[i]);
+      const FacetKey<D> key = sorted_facet<D>(m.cell(c), Simplex<D>::kFacet[i]);
       auto it = std::lower_bound(listed.begin(), listed.end(), key,
                                  [](const auto& x, const FacetKey<D>& k) { return x.first < k; });
       if (it != listed.end() && it->first == key)

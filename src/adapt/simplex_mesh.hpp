@@ -29,6 +29,7 @@
 /// Invariants after each commit: neighbours are mutual (c2c[c2c[s]] == s), a facet and its
 /// mirror carry the same vertices and the same ref, seeds are alive and contain their vertex,
 /// every cell of a mesh in R^D is positively oriented (exact predicates).
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -174,5 +175,34 @@ class SimplexMesh {
 using PlanarMesh = SimplexMesh<2, 2>;   ///< triangles in the plane
 using VolumeMesh = SimplexMesh<3, 3>;   ///< tetrahedra
 using SurfaceMesh = SimplexMesh<2, 3>;  ///< triangles in space
+
+/// Calls visit(a, b, c, e) once for every edge of the cells changed since `since` that pass
+/// `take(c)`, with c a cell holding it and e its local edge. In 2D an edge is a facet, shared by
+/// two cells at most: it is taken from its lower slot when both qualify (no sort). In 3D an
+/// edge lies in any number of cells: the edges are collected, sorted and made unique (`keys`).
+template <class Mesh, class Take, class Visit>
+void for_each_changed_edge(const Mesh& m, std::uint32_t since, Take take, Visit visit, std::vector<std::uint64_t>& keys) {
+  constexpr int D = Mesh::kDim;
+  if constexpr (D == 2) {
+    for (Index c = 0; c < m.cell_capacity(); ++c) {
+      if (!m.alive_cell(c) || !m.changed_since(c, since) || !take(c)) continue;
+      for (int e = 0; e < 3; ++e) {
+        const Index s = 3 * c + e, nb = m.c2c[s];
+        if (nb != kNone && nb < s && m.changed_since(slot_cell<2>(nb), since) && take(slot_cell<2>(nb))) continue;
+        visit(m.cell(c)[Simplex<2>::kEdge[e][0]], m.cell(c)[Simplex<2>::kEdge[e][1]], c, e);
+      }
+    }
+  } else {
+    keys.clear();
+    for (Index c = 0; c < m.cell_capacity(); ++c) {
+      if (!m.alive_cell(c) || !m.changed_since(c, since) || !take(c)) continue;
+      const Index* p = m.cell(c);
+      for (const auto& e : Simplex<D>::kEdge) keys.push_back(edge_key(p[e[0]], p[e[1]]));
+    }
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    for (std::uint64_t k : keys) visit(key_first(k), key_second(k), kNone, -1);
+  }
+}
 
 }  // namespace aniso

@@ -81,39 +81,26 @@ class SummaryBuilder {
 };
 
 /// Summary of a mesh under a length model (anything with point/length/quality); every edge
-/// counted once (in 3D by sorting the edges of the cells, in 2D by the facet slots).
+/// counted once (for_each_changed_edge from stamp 0: all of them).
 template <int D, int A, class Model>
 MeshSummary summarize(const SimplexMesh<D, A>& m, const Model& model) {
-  SummaryBuilder b(m.n_vertices(), m.n_cells());
+  SummaryBuilder sum(m.n_vertices(), m.n_cells());
   auto pt = [&](Index v) { return model.point(v, m.point(v)); };
-  std::vector<std::uint64_t> keys;
-  keys.reserve(Simplex<D>::kEdges * static_cast<size_t>(m.n_cells()));
   for (Index c = 0; c < m.cell_capacity(); ++c) {
     if (!m.alive_cell(c)) continue;
-    const Index* v = m.cell(c);
     typename Model::Point p[D + 1];
     const typename Model::Point* pp[D + 1];
     for (int i = 0; i <= D; ++i) {
-      p[i] = pt(v[i]);
+      p[i] = pt(m.cell(c)[i]);
       pp[i] = &p[i];
     }
-    b.add_quality(model.quality(pp));
-    for (int e = 0; e < Simplex<D>::kEdges; ++e) {
-      const int i = Simplex<D>::kEdge[e][0], j = Simplex<D>::kEdge[e][1];
-      if constexpr (D == 2) {  // an edge is a facet: counted from its lower slot
-        const Index s = 3 * c + e;
-        if (m.c2c[s] == kNone || m.c2c[s] > s) b.add_length(model.length(p[i], p[j]));
-        continue;
-      }
-      const Index lo = std::min(v[i], v[j]), hi = std::max(v[i], v[j]);
-      keys.push_back(static_cast<std::uint64_t>(static_cast<std::uint32_t>(lo)) << 32 | static_cast<std::uint32_t>(hi));
-    }
+    sum.add_quality(model.quality(pp));
   }
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-  for (std::uint64_t k : keys)
-    b.add_length(model.length(pt(static_cast<Index>(k >> 32)), pt(static_cast<Index>(k & 0xffffffffu))));
-  return b.finish();
+  std::vector<std::uint64_t> keys;
+  for_each_changed_edge(
+      m, 0, [](Index) { return true; }, [&](Index a, Index b, Index, int) { sum.add_length(model.length(pt(a), pt(b))); },
+      keys);
+  return sum.finish();
 }
 
 }  // namespace aniso
