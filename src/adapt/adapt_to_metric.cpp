@@ -139,9 +139,10 @@ AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric
 
   sw.restart();
   CellAdjacency adjacency = cell_adjacency(mesh);
-  const BackgroundMetric<D> background(mesh, metric, opt.interpolation, &adjacency);
+  BackgroundMetric<D> background(mesh, metric, opt.interpolation, &adjacency);
   SimplexMesh<D, D> work = SimplexMesh<D, D>::from_mesh(mesh, std::move(adjacency));
   MetricModel<D> model(background);
+  if (!model.reads_logs()) background.skip_logarithms();
   // Room for the expected output (the metric's element count) with a margin, so that the arrays
   // grow rarely during the adaptation.
   const double expected = expected_element_count(D, metric_complexity(mesh, metric));

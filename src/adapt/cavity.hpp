@@ -62,6 +62,10 @@ struct Cavity {
   std::vector<Index> old_cells;
   std::vector<NewCell<D>> fresh;
   std::vector<NewFacet<D>> new_facets;
+  /// The new cells' qualities the evaluation computed, for the mesh's cache: move, per cell of
+  /// `ball` at `point`; collapse, per cell of `ball` renamed; split (when scored), per cell of
+  /// `shell` its a-half and its b-half.
+  std::vector<double> cell_quality;
 
   bool applicable() const { return outcome == OpResult::kApplied; }
   /// Starts an evaluation of the given kind (buffers keep their capacity).
@@ -77,6 +81,7 @@ struct Cavity {
     old_cells.clear();
     fresh.clear();
     new_facets.clear();
+    cell_quality.clear();
   }
   /// Ends the evaluation with `r`; returns *this.
   Cavity& conclude(OpResult r) {

@@ -124,10 +124,13 @@ template <int D, class Model>
 bool Engine<D, Model>::quality_acceptable(CavityT& cav) const {
   const Point pw = point(cav.w);
   double old_min = 1e300, new_min = 1e300;
+  cav.cell_quality.resize(cav.ball.cells.size());
   for (int k = 0; k < cav.ball.size(); ++k) {
     const Index c = cav.ball.cells[k];
     old_min = std::min(old_min, quality(c));
-    if (mesh_.local_index(c, cav.w) < 0) new_min = std::min(new_min, quality_with(c, cav.ball.local[k], pw));
+    if (mesh_.local_index(c, cav.w) >= 0) continue;  // goes
+    cav.cell_quality[k] = quality_with(c, cav.ball.local[k], pw);
+    new_min = std::min(new_min, cav.cell_quality[k]);
   }
   cav.quality = new_min;
   return !(new_min < opt_.quality_floor && new_min < old_min);
@@ -257,7 +260,7 @@ void Engine<D, Model>::commit_collapse(CavityT& cav) {
     const Index keep = nv != kNone ? slot_cell<D>(nv) : slot_cell<D>(nw);
     for (int i = 0; i <= D; ++i)
       if (p[i] != v) m.v2c[p[i]] = keep;
-    if (nv != kNone) m.touch(slot_cell<D>(nv));
+    if (nv != kNone) touch_keeping_quality(slot_cell<D>(nv));  // w's side: its shape stays
     if (nw != kNone) m.touch(slot_cell<D>(nw));
   }
   for (Index c : cav.deleted) m.kill_cell(c);
@@ -266,6 +269,9 @@ void Engine<D, Model>::commit_collapse(CavityT& cav) {
     if (!m.alive_cell(c)) continue;
     m.c2v[(D + 1) * static_cast<size_t>(c) + cav.ball.local[k]] = w;
     m.touch(c);
+    // a collapse knows its renamed cells' qualities (quality_acceptable scored them with the
+    // points the cache would be recomputed from); a merge moves w as well
+    if (cav.kind == CavityKind::kCollapse) m.cquality[c] = cav.cell_quality[k];
     m.v2c[w] = c;
   }
   if (cav.ridge_other != kNone) {

@@ -113,6 +113,13 @@ class Engine {
     return Validity::valid(moved, now);
   }
   bool on_boundary(Index v) const { return (mesh_.vtag[v] & kTagBoundary) != 0; }
+  /// Stamps cell c as changed without forgetting its quality (its facets' data changed, not
+  /// its shape).
+  void touch_keeping_quality(Index c) {
+    const double q = mesh_.cquality[c];
+    mesh_.touch(c);
+    mesh_.cquality[c] = q;
+  }
 
   // Evaluations (the mesh untouched) and their commit.
   /// (`hint` in the split and the swaps: a cell that may hold the edge, see gather_shell.)
@@ -180,6 +187,8 @@ class Engine {
   /// Starts a move of v: its ball, its neighbours' points (points_); the ball's worst quality,
   /// or −1 when v is fixed.
   double gather_move(Index v, CavityT& cav);
+  /// ball_pos_ for a gathered ball (what ball_quality_at and ball_valid_at read).
+  void index_ball(const Ball& ball);
   void commit_split(CavityT& cav);
   void commit_collapse(CavityT& cav);
   void commit_move(CavityT& cav);
@@ -191,11 +200,10 @@ class Engine {
   bool ball_valid_at(const Position& x, const Position& centre) const {
     const double* now[D + 1];
     const double* moved[D + 1];
-    for (const auto& pos : ball_pos_) {
-      for (int i = 0; i <= D; ++i) {
-        now[i] = pos[i] < 0 ? centre.v.data() : points_[pos[i]].x.v.data();
-        moved[i] = pos[i] < 0 ? x.v.data() : now[i];
-      }
+    for (const BallCell& bc : ball_pos_) {
+      for (int i = 0; i <= D; ++i) now[i] = moved[i] = points_[bc.pos[i]].x.v.data();
+      now[bc.centre] = centre.v.data();
+      moved[bc.centre] = x.v.data();
       if (!Validity::valid(moved, now)) return false;
     }
     return true;
@@ -237,7 +245,15 @@ class Engine {
   std::vector<Index> verts_;
   std::vector<Point> points_;
   std::vector<int> vpos_;  ///< a neighbour's position in verts_ (set by collect_neighbours)
-  std::vector<std::array<int, D + 1>> ball_pos_;  ///< per cell of the gathered ball: its vertices' positions in points_, −1 for the centre
+  /// A cell of the gathered ball: its vertices' positions in points_, and the local index of
+  /// the centre (whose pos is a placeholder 0). The centre is put in by index, not picked by a
+  /// test per vertex: that test mispredicted and made the planar sweep 10% slower (cachegrind).
+  struct BallCell {
+    std::array<int, D + 1> pos;
+    int centre;
+  };
+  std::vector<BallCell> ball_pos_;
+  mutable std::vector<double> ball_q_;  ///< per cell of ball_pos_: its quality at ball_quality_at's last point
   std::vector<std::uint32_t> vmark_;
   std::uint32_t vmark_gen_ = 0;
 };

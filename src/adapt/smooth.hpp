@@ -51,9 +51,12 @@ template <int D, class Model>
 double Engine<D, Model>::ball_quality_at(const Point& p, double stop_below) const {
   double q_min = 1e300;
   const Point* pp[D + 1];
+  ball_q_.resize(ball_pos_.size());
   for (size_t k = 0; k < ball_pos_.size() && q_min >= stop_below; ++k) {
-    for (int i = 0; i <= D; ++i) pp[i] = ball_pos_[k][i] < 0 ? &p : &points_[ball_pos_[k][i]];
-    q_min = std::min(q_min, model_.quality(pp));
+    for (int i = 0; i <= D; ++i) pp[i] = &points_[ball_pos_[k].pos[i]];
+    pp[ball_pos_[k].centre] = &p;
+    ball_q_[k] = model_.quality(pp);
+    q_min = std::min(q_min, ball_q_[k]);
   }
   return q_min;
 }
@@ -72,11 +75,9 @@ bool Engine<D, Model>::smoothing_target(SmoothGoal goal, const Point& pv, Positi
     }
   } else {
     // each facet opposite v proposes the apex of the regular simplex over it
-    for (const auto& pos : ball_pos_) {
-      int centre = 0;
-      while (pos[centre] >= 0) ++centre;
+    for (const BallCell& bc : ball_pos_) {
       const Point* pf[D];
-      for (int j = 0; j < D; ++j) pf[j] = &points_[pos[Simplex<D>::kApexFacet[centre][j]]];
+      for (int j = 0; j < D; ++j) pf[j] = &points_[bc.pos[Simplex<D>::kApexFacet[bc.centre][j]]];
       sum = sum + model_.ideal_apex(pf, pv);
       ++count;
     }
@@ -95,15 +96,28 @@ double Engine<D, Model>::gather_move(Index v, CavityT& cav) {
   collect_neighbours(cav.ball, v, verts_);
   points_.clear();
   for (Index x : verts_) points_.push_back(point(x));
-  ball_pos_.resize(cav.ball.cells.size());
-  for (int k = 0; k < cav.ball.size(); ++k)
-    for (int i = 0; i <= D; ++i) ball_pos_[k][i] = i == cav.ball.local[k] ? -1 : vpos_[mesh_.cell(cav.ball.cells[k])[i]];
   // Triangles' qualities are recomputed from the points just gathered (cheaper than reading the
-  // cache, measured); tetrahedra's come from the cache (each costs an exponential).
-  if constexpr (D == 2) return ball_quality_at(point(v), -1e300);
+  // cache, measured); tetrahedra's come from the cache (each costs an exponential), and their
+  // ball is indexed only once a move is tried (half the length sweep's vertices are skipped).
+  if constexpr (D == 2) {
+    index_ball(cav.ball);
+    return ball_quality_at(point(v), -1e300);
+  }
   double q = 1e300;
   for (Index c : cav.ball.cells) q = std::min(q, quality(c));
   return q;
+}
+
+template <int D, class Model>
+void Engine<D, Model>::index_ball(const Ball& ball) {
+  ball_pos_.resize(ball.cells.size());
+  for (int k = 0; k < ball.size(); ++k) {
+    BallCell& bc = ball_pos_[k];
+    const Index* p = mesh_.cell(ball.cells[k]);
+    bc.centre = ball.local[k];
+    for (int i = 0; i <= D; ++i) bc.pos[i] = vpos_[p[i]];
+    bc.pos[bc.centre] = 0;  // the centre's vpos_ is stale
+  }
 }
 
 template <int D, class Model>
@@ -118,11 +132,12 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_smooth(Index v, S
   for (const Point& p : points_) {
     const double l = model_.length(pv, p);
     old_energy += length_deviation(l);
-    in_band = in_band && l * opt_.smooth_skip_band >= 1.0 && l <= opt_.smooth_skip_band;
+    in_band &= (l * opt_.smooth_skip_band >= 1.0) & (l <= opt_.smooth_skip_band);  // no branches
   }
   // a good ball with every edge near unit length has little to gain from a move for lengths
   if (goal == SmoothGoal::kLength && in_band && old_min >= opt_.smooth_skip_quality) return cav.conclude(OpResult::kRejectedLength);
 
+  if constexpr (D == 3) index_ball(ball);
   Position target;
   if (!smoothing_target(goal, pv, target)) return cav.conclude(OpResult::kRejectedLength);
   Position step = target - pv.x;
@@ -163,6 +178,7 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_smooth(Index v, S
     if (!keep) continue;
     cav.point = px;
     cav.quality = new_min;
+    cav.cell_quality = ball_q_;  // every cell scored: new_min is not below `hopeless`
     return cav.conclude(OpResult::kApplied);
   }
   return cav.conclude(OpResult::kRejectedQuality);
@@ -172,6 +188,7 @@ template <int D, class Model>
 typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_optimize(Index v, SmoothGoal goal, CavityT& cav) {
   const double q0 = gather_move(v, cav);
   if (q0 < 0) return cav.conclude(OpResult::kRejectedBoundary);
+  if constexpr (D == 3) index_ball(cav.ball);
   const Ball& ball = cav.ball;
   const Point p0 = point(v);
   auto energy = [&](const Point& p) {
@@ -247,6 +264,7 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_optimize(Index v,
         f_pick = f;
         pick = k;
         pick_point = trial;
+        cav.cell_quality = ball_q_;  // every cell scored: the worst is not below the floor
       }
     }
     if (pick < 0) {
@@ -267,7 +285,13 @@ void Engine<D, Model>::commit_move(CavityT& cav) {
   Mesh& m = mesh_;
   m.set_point(cav.v, cav.point.x);
   model_.store(cav.v, cav.point);
-  for (Index c : cav.ball.cells) m.touch(c);
+  // The new qualities are known: the evaluation scored every cell at the new point, with the
+  // points the cache would be recomputed from (the same value to the bit). Recomputing them
+  // was 9% of a tetrahedral run.
+  for (int k = 0; k < cav.ball.size(); ++k) {
+    m.touch(cav.ball.cells[k]);
+    m.cquality[cav.ball.cells[k]] = cav.cell_quality[k];
+  }
   if (on_boundary(cav.v) && !is_fixed(m, cav.v)) rules_.refresh(cav.v);
 }
 

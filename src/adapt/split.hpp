@@ -59,9 +59,12 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_split(Index a, In
   cav.point = model_.make(x, s < 0.5 ? pa : pb);
   if (opt_.split_quality_ratio > 0) {
     double old_q = 1e300, new_q = 1e300;
+    cav.cell_quality.clear();  // per cell of the shell: its a-half, its b-half (for the cache)
     for (Index c : sh.cells) {
       old_q = std::min(old_q, quality(c));
-      new_q = std::min({new_q, quality_with(c, m.local_index(c, a), cav.point), quality_with(c, m.local_index(c, b), cav.point)});
+      cav.cell_quality.push_back(quality_with(c, m.local_index(c, b), cav.point));
+      cav.cell_quality.push_back(quality_with(c, m.local_index(c, a), cav.point));
+      new_q = std::min({new_q, cav.cell_quality[cav.cell_quality.size() - 2], cav.cell_quality.back()});
     }
     cav.quality = new_q;
     if (new_q < opt_.split_quality_ratio * old_q) return cav.conclude(OpResult::kRejectedQuality);
@@ -107,6 +110,10 @@ void Engine<D, Model>::commit_split(CavityT& cav) {
       if (i != la && i != lb) m.set_facet((D + 1) * c2 + i, m.fref[(D + 1) * c + i], m.ftag[(D + 1) * c + i]);
     m.c2v[(D + 1) * static_cast<size_t>(c) + lb] = v;
     m.touch(c);
+    if (cav.cell_quality.size() == 2 * static_cast<size_t>(n)) {  // scored by the evaluation
+      m.cquality[c] = cav.cell_quality[2 * k];
+      m.cquality[c2] = cav.cell_quality[2 * k + 1];
+    }
   }
   // The b-halves are linked around the edge as their a-halves (the shell's own slots, whose
   // links did not change) are.

@@ -56,12 +56,15 @@ inline Sym3 log_euclidean_shape(Sym3 s) {
   s.m[5] -= tr;
   double f2 = 0;
   for (int k = 0; k < 6; ++k) f2 += (k == 0 || k == 2 || k == 5 ? 1.0 : 2.0) * s.m[k] * s.m[k];
+  // the halvings are exact, as ldexp would be, without its library call (2% of a 3D run)
   int squarings = 0;
+  double scale = 1.0;
   while (f2 > 0.25 && squarings < 60) {
     f2 *= 0.25;
+    scale *= 0.5;
     ++squarings;
   }
-  s = std::ldexp(1.0, -squarings) * s;
+  s = scale * s;
   auto add_identity = [](Sym3& a) {
     a.m[0] += 1.0;
     a.m[2] += 1.0;

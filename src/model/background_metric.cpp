@@ -19,12 +19,12 @@ CellAdjacency adjacency_of(const Mesh& mesh, int dim, const CellAdjacency* given
 Index located_cell(const Location& loc) { return loc.triangle; }
 Index located_cell(const TetLocation& loc) { return loc.tet; }
 
-/// (Σ w_i M_i^{-1/2})^{-2} from the interpolated size tensor s, and its logarithm.
-MetricSample<2> from_size_tensor(const Sym2& s, Index hint) {
+/// (Σ w_i M_i^{-1/2})^{-2} from the interpolated size tensor s, and its logarithm when `logs`.
+MetricSample<2> from_size_tensor(const Sym2& s, Index hint, bool logs) {
   const Sym2 m = inv_square_sym2(s);
-  return {m, log_sym2(m), hint};
+  return {m, logs ? log_sym2(m) : Sym2{}, hint};
 }
-MetricSample<3> from_size_tensor(const Sym3& s, Index hint) {
+MetricSample<3> from_size_tensor(const Sym3& s, Index hint, bool) {
   // both from one eigen-decomposition
   SymEigen<3> e = sym_eigen(s);
   SymEigen<3> l = e;
@@ -73,7 +73,8 @@ MetricSample<D> BackgroundMetric<D>::eval(const Vec<D>& p, Index hint) const {
   if (constant) {
     const Sym<D> m = Sym<D>::load(m0);
     const double* t0 = &transformed_[kN * static_cast<size_t>(v[0])];
-    return {m, scheme_ == MetricInterpolation::kLogEuclidean ? Sym<D>::load(t0) : metric_log(m), c};
+    if (scheme_ == MetricInterpolation::kLogEuclidean) return {m, Sym<D>::load(t0), c};
+    return {m, logs_ ? metric_log(m) : Sym<D>{}, c};
   }
   Sym<D> s;
   for (int k = 0; k <= D; ++k) {
@@ -81,7 +82,7 @@ MetricSample<D> BackgroundMetric<D>::eval(const Vec<D>& p, Index hint) const {
     for (int i = 0; i < kN; ++i) s.m[i] += loc.bary[k] * t[i];
   }
   if (scheme_ == MetricInterpolation::kLogEuclidean) return {metric_exp(s), s, c};
-  return from_size_tensor(s, c);
+  return from_size_tensor(s, c, logs_);
 }
 
 template class BackgroundMetric<2>;

@@ -43,6 +43,9 @@ class BackgroundMetric final : public MetricField<D> {
                    MetricInterpolation scheme = MetricInterpolation::kLogEuclidean,
                    const CellAdjacency* adjacency = nullptr);
   MetricSample<D> eval(const Vec<D>& p, Index hint) const override;
+  /// For a model that never reads a sample's logarithm (the plain mean of the 2D default): the
+  /// size rule's samples are then made without it (left zero), saving a logarithm per sample.
+  void skip_logarithms() { logs_ = false; }
   /// A background cell containing vertex v of the background mesh (a hint for it).
   Index vertex_hint(Index v) const { return locator_.adjacency().vertex_cell[v]; }
 
@@ -51,6 +54,7 @@ class BackgroundMetric final : public MetricField<D> {
   std::vector<double> xyz_;
   std::vector<Index> cells_;
   MetricInterpolation scheme_;
+  bool logs_ = true;
   std::vector<double> metric_;       ///< M_i, stride kN
   std::vector<double> transformed_;  ///< log M_i or M_i^{-1/2}, stride kN
   CellLocator<D> locator_;

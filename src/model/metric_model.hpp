@@ -59,11 +59,14 @@ class MetricModel {
 
   explicit MetricModel(const MetricField<D>& field, MetricMean mean = kDefaultMean) : field_(field), mean_(mean) {}
 
+  /// Whether the model reads its points' logarithms (only the log-Euclidean mean does).
+  bool reads_logs() const { return mean_ == MetricMean::kLogEuclidean; }
+
   /// Stored data of vertex v (the mesh gives the coordinates).
   Point point(Index v, const Vec<D>& x) const {
     const size_t k = kN * static_cast<size_t>(v);
     Point p{x, Sym<D>::load(&metric_[k]), {}, hint_[v]};
-    if (mean_ == MetricMean::kLogEuclidean) p.log = Sym<D>::load(&log_[k]);  // only that mean reads it
+    if (reads_logs()) p.log = Sym<D>::load(&log_[k]);
     return p;
   }
   /// A new point at x; `near` is a stored point close to x (its hint seeds the field query).
@@ -72,19 +75,20 @@ class MetricModel {
     return {x, s.m, s.log, s.hint};
   }
   void store(Index v, const Point& p) {
+    const bool logs = reads_logs();
     if (static_cast<size_t>(v) >= hint_.size()) {
       metric_.resize(kN * (static_cast<size_t>(v) + 1));
-      log_.resize(kN * (static_cast<size_t>(v) + 1));
+      if (logs) log_.resize(kN * (static_cast<size_t>(v) + 1));
       hint_.resize(static_cast<size_t>(v) + 1, kNone);
     }
     p.m.store(&metric_[kN * static_cast<size_t>(v)]);
-    p.log.store(&log_[kN * static_cast<size_t>(v)]);
+    if (logs) p.log.store(&log_[kN * static_cast<size_t>(v)]);
     hint_[v] = p.hint;
   }
   /// Room for `n` vertices without reallocation during the adaptation.
   void reserve(Index n) {
     metric_.reserve(kN * static_cast<size_t>(n));
-    log_.reserve(kN * static_cast<size_t>(n));
+    if (reads_logs()) log_.reserve(kN * static_cast<size_t>(n));
     hint_.reserve(n);
   }
 
@@ -135,18 +139,19 @@ class MetricModel {
   /// taken up to a scale (determinant 1), which neither quality nor ideal_apex depends on.
   Sym<D> mean_metric(const Point* const* p, double* sqrt_det) const {
     constexpr int k = D + 1;
-    bool equal = true;
-    for (int i = 1; i < k; ++i) equal = equal && p[i]->m.m == p[0]->m.m;
-    if (equal) {
-      *sqrt_det = std::sqrt(spd_det(p[0]->m));
-      return p[0]->m;
-    }
     Sym<D> s;
     if (mean_ == MetricMean::kArithmetic) {
+      // no test for equal metrics: cheaper to add them (the test's branch mispredicted)
       for (int i = 0; i < k; ++i) s = s + p[i]->m;
       s = (1.0 / k) * s;
       *sqrt_det = std::sqrt(spd_det(s));
       return s;
+    }
+    bool equal = true;  // equal metrics spare the exponential
+    for (int i = 1; i < k; ++i) equal &= p[i]->m.m == p[0]->m.m;
+    if (equal) {
+      *sqrt_det = std::sqrt(spd_det(p[0]->m));
+      return p[0]->m;
     }
     for (int i = 0; i < k; ++i) s = s + p[i]->log;
     *sqrt_det = 1.0;
