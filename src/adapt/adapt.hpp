@@ -64,7 +64,7 @@ struct AdaptOptions {
   /// Compass search for the ends of edges still out of the band. In 2D too since the engines
   /// were one: on the reference protocol it took linear-2d from 99.89% to 99.95% of the edges
   /// in band and rotated-2d from 99.85% to 99.99%, the function and solve loops unchanged within
-  /// their noise (bench/RESULTS.md, "engine-unification").
+  /// their noise (bench/RESULTS.md, "One engine").
   bool length_optimization = true;
   /// The polish attacks cells worse than this one by one (swaps of their edges and faces,
   /// optimisation of their vertices, the collapse of their shortest edge). 0: off. In 2D at 0.6:
@@ -72,11 +72,14 @@ struct AdaptOptions {
   /// squeezed against a side inside the layer (0.71 with it); in 3D at 0.5 and above it lowered
   /// polar-1's share in band (94.5% → 94.1–94.2%).
   double sliver_below = D == 2 ? 0.6 : 0.45;
-  /// Rounds of compass search on the vertices of cells below finish_below. Not in 3D: there it
-  /// raised linear-3d's q_min (0.51 → 0.60) but cost polar-1 0.2–0.5 points in band (measured:
-  /// the model's quality and the checker's part ways where polar-1's axes turn).
-  int finish_passes = D == 2 ? 3 : 0;
-  double finish_below = 0.85;
+  /// Rounds of compass search on the vertices of cells below finish_below. In 3D only the cells
+  /// below 0.55, with the band margin (EngineOptions::optimize_band_margin): over the whole
+  /// finish at 0.85 it raised linear-3d's q_min (0.51 → 0.60) but cost polar-1 0.2–0.5 points in
+  /// band (the model's quality and the checker's part ways where polar-1's axes turn); below
+  /// 0.55 with the margin, over the 3D protocol from 9³, 10³, 11³: linear-3d q_min 0.50 → 0.55
+  /// (worst 0.486 → 0.545), polar-1 in band 94.57% → 94.62%, its q_min 0.399 → 0.393.
+  int finish_passes = D == 2 ? 3 : 2;
+  double finish_below = D == 2 ? 0.85 : 0.55;
 
   /// Called after every phase with its name (tests pass check_mesh here).
   std::function<void(const SimplexMesh<D, D>&, const char* phase)> after_phase;

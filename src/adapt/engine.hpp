@@ -54,6 +54,15 @@ struct EngineOptions {
   /// in at most optimize_max_steps steps.
   double optimize_min_step = D == 2 ? 0.25 / 64 : 0.01;
   int optimize_max_steps = D == 2 ? 1000 : 24;
+  /// A quality optimisation may not push an edge out of [collapse_length · margin,
+  /// split_length / margin] unless it was further out: the margin keeps the edges it moves
+  /// clear of the band's ends, where an independent checker's length (the field integrated
+  /// along the edge) and the model's (its two ends) disagree by a percent or two. In 3D at 1.02
+  /// with the finishing rounds (AdaptOptions::finish_passes): the 3D protocol from 9³, 10³, 11³
+  /// kept polar-1 at 94.62% in band on average (94.58% without the margin) and lifted
+  /// linear-3d's worst quality from 0.50 to 0.55 on average. Off (1) in 2D: there it lowered
+  /// linear-2d's worst quality (0.844 → 0.835 on average over starts 18² … 24²).
+  double optimize_band_margin = D == 2 ? 1.0 : 1.02;
   BoundaryOptions boundary;
 };
 

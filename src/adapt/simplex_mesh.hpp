@@ -95,7 +95,7 @@ class SimplexMesh {
   /// The same with the cell adjacency already built.
   static SimplexMesh from_mesh(const Mesh& mesh, CellAdjacency adjacency);
   /// Compacts into a Mesh (public vertex tags, refs, boundary facets once, tagged edges).
-  /// Vertices of a mesh in space go in Hilbert-curve order and cells by their first vertex
+  /// Vertices of a mesh in space go in Hilbert-curve order and cells grouped by their smallest vertex
   /// (locality for the next run: a tetrahedral mesh's walks and cavities stay in cache); a
   /// planar mesh keeps the engine's order (renumbering it gained nothing, measured).
   /// `old_to_new` maps this mesh's vertices (kNone for dead ones).

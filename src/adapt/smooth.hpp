@@ -11,7 +11,8 @@
 /// goes where its boundary policy puts it (on its curve, plane, patch or ridge: place()).
 ///
 /// optimize_vertex: a compass search for the position where the worst quality of the ball is
-/// best (kQuality), or where its edges are closest to unit length with the worst quality kept
+/// best without an edge leaving the band, narrowed by optimize_band_margin, for the worse
+/// (kQuality), or where its edges are closest to unit length with the worst quality kept
 /// above the relaxed floor (kLength): steps of h model units along fixed directions — in the
 /// plane 8 (every 45°: cheap, and finer than the two axes on curved fields), in space ± the
 /// model's principal axes (26 directions would triple the cost of the 3D polish); on the
@@ -239,10 +240,10 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_optimize(Index v,
     }
     const double qmin = ball_quality_at(px, std::nextafter(need, 2.0));
     if (!(qmin > need)) return kNo;
-    // no edge pushed out of the length band for the worse
+    // no edge pushed out of the length band (narrowed by the margin) for the worse
     for (size_t j = 0; j < points_.size(); ++j) {
       const double l_new = model_.length(px, points_[j]);
-      if ((l_new > opt_.split_length || l_new < opt_.collapse_length) &&
+      if ((l_new > opt_.split_length / opt_.optimize_band_margin || l_new < opt_.collapse_length * opt_.optimize_band_margin) &&
           length_deviation(l_new) > length_deviation(model_.length(p0, points_[j])))
         return kNo;
     }
