@@ -67,25 +67,43 @@ def section_protocol(bins, w, cases):
 
 
 def one_pass(bins, w, case, n, extra, repeats):
-    """One adaptation of a case's start, the binaries interleaved `repeats` times: median wall."""
+    """One adaptation of a case's start by both binaries at the same time, each pinned to one of
+    the two cores (swapped every repeat, since the cores are not equally fast here), timed by
+    their CPU time: the pair sees the same load, so the ratio of a pair is what this machine can
+    measure (sequential wall times drifted by 20% between the runs of one binary). Reports the
+    median CPU time and the median of the per-pair ratios new/old."""
     stem = os.path.join(w, "%s_%d" % (case, n))
     run([PY, os.path.join(TOOLS, "gen.py"), case, str(n), stem])
-    walls = {name: [] for name, _ in bins}
+    cpu = {name: [] for name, _ in bins}
+    ratios = []
     res = {}
     for k in range(repeats):
-        for name, b in (bins if k % 2 == 0 else bins[::-1]):
+        procs = {}
+        for core, (name, b) in enumerate(bins if k % 2 == 0 else bins[::-1]):
             out = "%s_%s.mesh" % (stem, name)
-            p, t = run([b, "adapt", stem + ".mesh", "--metric", stem + ".sol", "-o", out, "--hgrad", "-1", "-v", "-1"] + extra)
-            if p.returncode > 1:
-                raise SystemExit("%s: %s" % (b, p.stderr))
-            walls[name].append(t)
+            cmd = ["taskset", "-c", str(core), b, "adapt", stem + ".mesh", "--metric", stem + ".sol", "-o", out,
+                   "--hgrad", "-1", "-v", "-1"] + extra
+            procs[subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE).pid] = (name, out)
+        pair = {}
+        while procs:
+            pid, status, usage = os.wait4(-1, 0)
+            if pid not in procs:
+                continue
+            name, out = procs.pop(pid)
+            if os.waitstatus_to_exitcode(status) > 1:
+                raise SystemExit("%s failed on %s" % (name, case))
+            pair[name] = usage.ru_utime + usage.ru_stime
             res[name] = out
+        for name, _ in bins:
+            cpu[name].append(pair[name])
+        ratios.append(pair[bins[1][0]] / pair[bins[0][0]])
     rows = []
     for name, _ in bins:
         r = check(case, res[name])
-        t = statistics.median(walls[name])
+        t = statistics.median(cpu[name])
         rows.append([case + (" " + " ".join(extra) if extra else ""), name, r["elements"], "%.2f%%" % (100 * r["len_in_range"]),
-                     "%.3f" % r["q_min"], "%.3f" % t, "%.0f" % (r["elements"] / t)])
+                     "%.3f" % r["q_min"], "%.3f" % t, "%.0f" % (r["elements"] / t),
+                     "%.3f" % statistics.median(ratios) if name == bins[1][0] else ""])
     return rows
 
 
@@ -198,16 +216,16 @@ def main():
             out += table("Reference protocol 3D: 10x10x10 Kuhn, 5 cycles, gradation off (meshcheck.py)",
                          ["case", "binary", "elements", "n/target", "in band", "q_min", "q_mean", "s/cycle"],
                          section_protocol(bins, w, [("linear-3d-ugawg", 10), ("polar1-3d", 10)]))
-        reps = 3 if quick else 5
+        reps = 2 if quick else 6  # even: each binary as often on either core
         if want("speed2d"):
             rows = one_pass(bins, w, "linear-2d-x10", 60, [], reps) + one_pass(bins, w, "linear-2d-x10", 60, ["--interp", "size"], reps)
-            out += table("One pass 2D: linear-2d-x10 from 60x60, gradation off, median of %d interleaved runs" % reps,
-                         ["case", "binary", "elements", "in band", "q_min", "wall s", "elements/s"], rows)
+            out += table("One pass 2D: linear-2d-x10 from 60x60, gradation off; the two binaries at once, %d pairs" % reps,
+                         ["case", "binary", "elements", "in band", "q_min", "CPU s", "elements/s", "new/old CPU"], rows)
         if want("speed3d"):
             rows = one_pass(bins, w, "linear-3d-ugawg", 10, [], reps) + one_pass(bins, w, "polar1-3d", 10, [], reps)
-            rows += one_pass(bins, w, "linear-3d-x2", 20, [], 3)
-            out += table("One pass 3D: first cycle from the Kuhn start, gradation off, median of interleaved runs",
-                         ["case", "binary", "elements", "in band", "q_min", "wall s", "elements/s"], rows)
+            rows += one_pass(bins, w, "linear-3d-x2", 20, [], 2 if quick else 4)
+            out += table("One pass 3D: first cycle from the Kuhn start, gradation off; the two binaries at once",
+                         ["case", "binary", "elements", "in band", "q_min", "CPU s", "elements/s", "new/old CPU"], rows)
         if want("function"):
             out += table("Adapting to a function: `aniso adapt --function F --target N` from 20x20 (L2 and max by aniso error)",
                          ["f", "N", "binary", "elements", "L2", "max", "σmax", "s"], section_function(bins, w, False))
