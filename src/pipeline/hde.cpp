@@ -323,10 +323,17 @@ HdeResult adapt_hde(const Mesh& start, const LiftSource2& source, const HdeOptio
     EmbeddingModel<2> model(source, sc);
     PlanarMesh work = PlanarMesh::from_mesh(mesh);
     EmbeddedPoint<2> previous;  // its hint starts the next vertex's point location
+    AdaptOptions<2> ao =
+        driver_options<2>(BoundaryOptions{opt.angle_deg, opt.detect_angles, opt.hausd}, opt.log, opt.check_each_phase);
+    // Without the two compass-search phases the planar metric engine gained with the unification
+    // (length optimisation, sliver round): in the lift each search step samples the source and
+    // its lifted edges, and they made the HDE solve loop 3.6 times slower (boundary layers:
+    // 41.6 s against 11.6 s) for no gain in error (e_tot 1.2e-5 with them, 7.8e-6 without; the
+    // function runs within 1% either way).
+    ao.length_optimization = false;
+    ao.sliver_below = 0;
     EngineRun r = run_engine(
-        work, model, [&](Index, const Vec2& x) { return previous = model.make(x, previous); },
-        driver_options<2>(BoundaryOptions{opt.angle_deg, opt.detect_angles, opt.hausd}, opt.log, opt.check_each_phase),
-        false);
+        work, model, [&](Index, const Vec2& x) { return previous = model.make(x, previous); }, ao, false);
     for (const auto& p : r.engine.times.phases()) res.times.add(p.first, p.second);
     res.after = r.after;
     mesh = std::move(r.mesh);
