@@ -97,13 +97,8 @@ double Engine<D, Model>::gather_move(Index v, CavityT& cav) {
   collect_neighbours(cav.ball, v, verts_);
   points_.clear();
   for (Index x : verts_) points_.push_back(point(x));
-  // Triangles' qualities are recomputed from the points just gathered (cheaper than reading the
-  // cache, measured); tetrahedra's come from the cache (each costs an exponential), and their
-  // ball is indexed only once a move is tried (half the length sweep's vertices are skipped).
-  if constexpr (D == 2) {
-    index_ball(cav.ball);
-    return ball_quality_at(point(v), -1e300);
-  }
+  // The qualities come from the cache, which the commits keep filled (a tetrahedron's costs an
+  // exponential, a lifted triangle's a Gram determinant and three induced metrics).
   double q = 1e300;
   for (Index c : cav.ball.cells) q = std::min(q, quality(c));
   return q;
@@ -138,7 +133,7 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_smooth(Index v, S
   // a good ball with every edge near unit length has little to gain from a move for lengths
   if (goal == SmoothGoal::kLength && in_band && old_min >= opt_.smooth_skip_quality) return cav.conclude(OpResult::kRejectedLength);
 
-  if constexpr (D == 3) index_ball(ball);
+  index_ball(ball);
   Position target;
   if (!smoothing_target(goal, pv, target)) return cav.conclude(OpResult::kRejectedLength);
   Position step = target - pv.x;
@@ -189,7 +184,7 @@ template <int D, class Model>
 typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_optimize(Index v, SmoothGoal goal, CavityT& cav) {
   const double q0 = gather_move(v, cav);
   if (q0 < 0) return cav.conclude(OpResult::kRejectedBoundary);
-  if constexpr (D == 3) index_ball(cav.ball);
+  index_ball(cav.ball);
   const Ball& ball = cav.ball;
   const Point p0 = point(v);
   auto energy = [&](const Point& p) {
