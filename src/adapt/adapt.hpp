@@ -64,7 +64,7 @@ struct AdaptOptions {
   /// Compass search for the ends of edges still out of the band. In 2D too since the engines
   /// were one: on the reference protocol it took linear-2d from 99.89% to 99.95% of the edges
   /// in band and rotated-2d from 99.85% to 99.99%, the function and solve loops unchanged within
-  /// their noise (bench/RESULTS.md, "One engine").
+  /// their noise (measured when the engines became one).
   bool length_optimization = true;
   /// The polish attacks cells worse than this one by one (swaps of their edges and faces,
   /// optimisation of their vertices, the collapse of their shortest edge). 0: off. In 2D at 0.6:
