@@ -97,6 +97,7 @@ MeshSummary summarize(const SimplexMesh<D, A>& m, const Model& model) {
     sum.add_quality(model.quality(pp));
   }
   std::vector<std::uint64_t> keys;
+  if (D == 3) keys.reserve(Simplex<D>::kEdges * static_cast<size_t>(m.n_cells()));  // no doubling at the peak
   for_each_changed_edge(
       m, 0, [](Index) { return true; }, [&](Index a, Index b, Index, int) { sum.add_length(model.length(pt(a), pt(b))); },
       keys);
