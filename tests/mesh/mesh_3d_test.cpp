@@ -6,6 +6,7 @@
 
 #include "mesh/adjacency.hpp"
 #include "mesh/adjacency_3d.hpp"
+#include "fixtures.hpp"
 #include "mesh/generate.hpp"
 #include "mesh/hilbert_3d.hpp"
 #include "mesh/locate_3d.hpp"
@@ -13,20 +14,7 @@
 namespace aniso {
 namespace {
 
-/// The unit cube grid with its inner vertices moved at random (a non-Delaunay, valid mesh).
-Mesh jiggled_cube(int n, unsigned seed) {
-  Mesh m = cube_grid(n, n, n);
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-0.2 / n, 0.2 / n);
-  for (Index v = 0; v < m.n_vertices(); ++v) {
-    double* p = m.point(v);
-    bool inner = true;
-    for (int k = 0; k < 3; ++k) inner = inner && p[k] > 0 && p[k] < 1;
-    if (inner)
-      for (int k = 0; k < 3; ++k) p[k] += u(rng);
-  }
-  return m;
-}
+using testing::jiggled_cube;
 
 TEST(Hilbert, ConsecutiveCellsAreFaceNeighbours) {
   const int bits = 3, n = 1 << bits;

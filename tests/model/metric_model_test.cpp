@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "fixtures.hpp"
 #include "mesh/generate.hpp"
 #include "metric/log_euclidean.hpp"
 #include "metric/spd.hpp"
@@ -15,24 +16,11 @@
 namespace aniso {
 namespace {
 
+using testing::jiggled_cube;
+
 static_assert(is_length_model<MetricModel<2>, 2>());
 static_assert(is_length_model<MetricModel<3>, 3>());
 static_assert(is_length_model<EmbeddingModel<2>, 2>());
-
-/// The unit cube grid with its inner vertices moved at random (a non-Delaunay, valid mesh).
-Mesh jiggled_cube(int n, unsigned seed) {
-  Mesh m = cube_grid(n, n, n);
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-0.2 / n, 0.2 / n);
-  for (Index v = 0; v < m.n_vertices(); ++v) {
-    double* p = m.point(v);
-    bool inner = true;
-    for (int k = 0; k < 3; ++k) inner = inner && p[k] > 0 && p[k] < 1;
-    if (inner)
-      for (int k = 0; k < 3; ++k) p[k] += u(rng);
-  }
-  return m;
-}
 
 Sym3 aniso_metric(double hx, double hy, double hz) {
   Sym3 m;

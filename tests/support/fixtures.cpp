@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <random>
 
 #include <unistd.h>
 
@@ -13,6 +14,20 @@ std::vector<double> isotropic_metric(const Mesh& m, double h) {
   std::vector<double> metric(3 * static_cast<size_t>(m.n_vertices()), 0.0);
   for (Index v = 0; v < m.n_vertices(); ++v) metric[3 * v] = metric[3 * v + 2] = 1 / (h * h);
   return metric;
+}
+
+Mesh jiggled_cube(int n, unsigned seed) {
+  Mesh m = cube_grid(n, n, n);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-0.2 / n, 0.2 / n);
+  for (Index v = 0; v < m.n_vertices(); ++v) {
+    double* p = m.point(v);
+    bool inner = true;
+    for (int k = 0; k < 3; ++k) inner = inner && p[k] > 0 && p[k] < 1;
+    if (inner)
+      for (int k = 0; k < 3; ++k) p[k] += u(rng);
+  }
+  return m;
 }
 
 namespace {
