@@ -260,7 +260,7 @@ void Engine<D, Model>::commit_collapse(CavityT& cav) {
     const Index keep = nv != kNone ? slot_cell<D>(nv) : slot_cell<D>(nw);
     for (int i = 0; i <= D; ++i)
       if (p[i] != v) m.v2c[p[i]] = keep;
-    if (nv != kNone) touch_keeping_quality(slot_cell<D>(nv));  // w's side: its shape stays
+    if (nv != kNone) m.touch(slot_cell<D>(nv), m.cquality[slot_cell<D>(nv)]);  // w's side: its shape stays
     if (nw != kNone) m.touch(slot_cell<D>(nw));
   }
   for (Index c : cav.deleted) m.kill_cell(c);
@@ -268,10 +268,10 @@ void Engine<D, Model>::commit_collapse(CavityT& cav) {
     const Index c = cav.ball.cells[k];
     if (!m.alive_cell(c)) continue;
     m.c2v[(D + 1) * static_cast<size_t>(c) + cav.ball.local[k]] = w;
-    m.touch(c);
     // a collapse knows its renamed cells' qualities (quality_acceptable scored them with the
     // points the cache would be recomputed from); a merge moves w as well
-    if (cav.kind == CavityKind::kCollapse) m.cquality[c] = cav.cell_quality[k];
+    if (cav.kind == CavityKind::kCollapse) m.touch(c, cav.cell_quality[k]);
+    else m.touch(c);
     m.v2c[w] = c;
   }
   if (cav.ridge_other != kNone) {

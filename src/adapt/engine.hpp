@@ -122,13 +122,6 @@ class Engine {
     return Validity::valid(moved, now);
   }
   bool on_boundary(Index v) const { return (mesh_.vtag[v] & kTagBoundary) != 0; }
-  /// Stamps cell c as changed without forgetting its quality (its facets' data changed, not
-  /// its shape).
-  void touch_keeping_quality(Index c) {
-    const double q = mesh_.cquality[c];
-    mesh_.touch(c);
-    mesh_.cquality[c] = q;
-  }
 
   // Evaluations (the mesh untouched) and their commit.
   /// (`hint` in the split and the swaps: a cell that may hold the edge, see gather_shell.)

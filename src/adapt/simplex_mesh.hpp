@@ -142,9 +142,12 @@ class SimplexMesh {
   void reserve(Index n_vertices, Index n_cells);
 
   /// Marks c as changed now.
-  void touch(Index c) {
+  void touch(Index c) { touch(c, std::numeric_limits<double>::quiet_NaN()); }
+  /// The same when c's quality after the change is known (an operator scored it, or only c's
+  /// facet data changed): the cache keeps it.
+  void touch(Index c, double quality) {
     cstamp[c] = stamp;
-    cquality[c] = std::numeric_limits<double>::quiet_NaN();
+    cquality[c] = quality;
   }
   /// Starts a new period of changes and returns its stamp.
   std::uint32_t next_stamp() { return ++stamp; }

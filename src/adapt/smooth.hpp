@@ -224,6 +224,8 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_optimize(Index v,
   }
   if (nd == 0) return cav.conclude(OpResult::kRejectedBoundary);
   constexpr double kNo = -1e300;
+  const double band_lo = opt_.collapse_length * opt_.optimize_band_margin;
+  const double band_hi = opt_.split_length / opt_.optimize_band_margin;
   // the objective at x, or kNo when invalid or not above `need`
   auto score = [&](const Position& x, Point& px, double need) {
     if (!ball_valid_at(x, p0.x)) return kNo;
@@ -238,7 +240,7 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_optimize(Index v,
     // no edge pushed out of the length band (narrowed by the margin) for the worse
     for (size_t j = 0; j < points_.size(); ++j) {
       const double l_new = model_.length(px, points_[j]);
-      if ((l_new > opt_.split_length / opt_.optimize_band_margin || l_new < opt_.collapse_length * opt_.optimize_band_margin) &&
+      if ((l_new > band_hi || l_new < band_lo) &&
           length_deviation(l_new) > length_deviation(model_.length(p0, points_[j])))
         return kNo;
     }
@@ -284,10 +286,7 @@ void Engine<D, Model>::commit_move(CavityT& cav) {
   // The new qualities are known: the evaluation scored every cell at the new point, with the
   // points the cache would be recomputed from (the same value to the bit). Recomputing them
   // was 9% of a tetrahedral run.
-  for (int k = 0; k < cav.ball.size(); ++k) {
-    m.touch(cav.ball.cells[k]);
-    m.cquality[cav.ball.cells[k]] = cav.cell_quality[k];
-  }
+  for (int k = 0; k < cav.ball.size(); ++k) m.touch(cav.ball.cells[k], cav.cell_quality[k]);
   if (on_boundary(cav.v) && !is_fixed(m, cav.v)) rules_.refresh(cav.v);
 }
 

@@ -109,10 +109,11 @@ void Engine<D, Model>::commit_split(CavityT& cav) {
     for (int i = 0; i <= D; ++i)
       if (i != la && i != lb) m.set_facet((D + 1) * c2 + i, m.fref[(D + 1) * c + i], m.ftag[(D + 1) * c + i]);
     m.c2v[(D + 1) * static_cast<size_t>(c) + lb] = v;
-    m.touch(c);
     if (cav.cell_quality.size() == 2 * static_cast<size_t>(n)) {  // scored by the evaluation
-      m.cquality[c] = cav.cell_quality[2 * k];
-      m.cquality[c2] = cav.cell_quality[2 * k + 1];
+      m.touch(c, cav.cell_quality[2 * k]);
+      m.touch(c2, cav.cell_quality[2 * k + 1]);
+    } else {
+      m.touch(c);
     }
   }
   // The b-halves are linked around the edge as their a-halves (the shell's own slots, whose
