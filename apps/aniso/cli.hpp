@@ -20,8 +20,10 @@ enum ExitCode : int {
 };
 
 /// Rewrites MMG's single-dash options into Aniso's (-sol/-met → --metric, -out → -o, -in → the
-/// input, -hmin/-hmax/-hgrad/-hausd → --..., -ar → --angle, -nr → --no-angle), so that an mmg2d_O3
-/// command line works after `aniso adapt`.
+/// input, -hmin/-hmax/-hsiz/-hgrad/-hausd → --..., -ar → --angle, -nr → --no-angle, -noinsert,
+/// -optim, …), so that an mmg2d_O3/mmg3d_O3 command line works after `aniso adapt`. Options that
+/// match what Aniso always does are dropped; the others are refused by name (InputError), as is
+/// any other single-dash word, which the parser would otherwise read as bundled one-letter flags.
 std::vector<std::string> translate_mmg_arguments(const std::vector<std::string>& args);
 
 /// A command: its subcommand in the CLI11 app and what runs it once parsed.
@@ -48,9 +50,9 @@ Mesh load_mesh(const std::string& path, const Log& log);
 /// The metric for `mesh`: from `metric_path`, or the file MMG would pick (in.solb, then in.sol)
 /// when it is empty. Returns stride sym_size(dim) values; `used_path` gets the file read, or "".
 /// With no file at all, an isotropic metric of size `fallback_h` when it is finite, else
-/// InputError.
+/// InputError. With `no_file`, no file is read: the isotropic metric of size `fallback_h`.
 std::vector<double> load_metric(const Mesh& mesh, const std::string& mesh_path, const std::string& metric_path,
-                                double fallback_h, const Log& log, std::string* used_path);
+                                double fallback_h, const Log& log, std::string* used_path, bool no_file = false);
 
 /// `out.mesh` → `out.sol` (and `.meshb` → `.solb`, `.msh` → "": the metric goes inside).
 std::string sibling_sol_path(const std::string& mesh_path);

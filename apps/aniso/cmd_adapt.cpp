@@ -10,6 +10,7 @@
 #include "io/mesh_io.hpp"
 #include "io/svg.hpp"
 #include "io/vtu.hpp"
+#include "metric/natural_metric.hpp"
 #include "metric_options.hpp"
 #include "pipeline/adapt_to_function.hpp"
 #include "report.hpp"
@@ -26,6 +27,10 @@ struct AdaptArgs {
   std::string function;  // --function: the a priori loop instead of a metric
   HessianCliArgs h;
   int cycles = 5;
+  double hsiz = 0;               // --hsiz: one isotropic size everywhere (MMG's -hsiz)
+  bool optim = false;            // --optim: keep the input's own sizes (MMG's -optim)
+  bool defaults = false;         // --defaults: print the parameters' defaults (MMG's -val)
+  bool noinsert = false, noswap = false, nomove = false, nosurf = false;
   bool hgrad_given = false;  // --hgrad on the command line (else each path has its default)
 };
 
@@ -97,7 +102,55 @@ int run_adapt_function(AdaptArgs& a) {
   return kDone;
 }
 
+std::string number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+/// MMG's -val: the parameters and their defaults.
+int print_defaults() {
+  const AdaptToMetricOptions d;
+  std::printf("aniso adapt defaults:\n  --hmin %g\n  --hmax none (the metric's sizes)\n  --hgrad %g\n  --hausd %g\n"
+              "  --angle %g\n  --lmax %g\n  --max-elements %g\n  --interp log\n  --hgrad-space mixed\n",
+              d.hmin, d.hgrad, d.hausd, d.angle_deg, d.split_length, d.max_elements);
+  return kDone;
+}
+
+/// Sizes the user gave must be sizes: positive and finite (--hmax infinite means none).
+void check_size_options(const AdaptArgs& a) {
+  if (!(a.opt.hmax > 0)) throw InputError("--hmax", 0, "must be positive (got " + number(a.opt.hmax) + ")");
+  if (!(a.opt.hmin >= 0) || !std::isfinite(a.opt.hmin))
+    throw InputError("--hmin", 0, "must be zero or positive and finite (got " + number(a.opt.hmin) + ")");
+  if (a.hsiz != 0 && !(a.hsiz > 0 && std::isfinite(a.hsiz)))
+    throw InputError("--hsiz", 0, "must be positive and finite (got " + number(a.hsiz) + ")");
+  if (!(a.opt.max_elements >= 1)) throw InputError("--max-elements", 0, "must be at least 1");
+  const int sources = !a.metric.empty() + (a.hsiz > 0) + a.optim;
+  if (sources > 1) throw InputError("adapt", 0, "give one of --metric, --hsiz, --optim");
+}
+
+/// The metric of this run and what it came from: --hsiz, --optim (the input's own sizes), a
+/// file (given, or IN.solb/IN.sol beside the mesh), or --hmax alone.
+std::vector<double> run_metric(const AdaptArgs& a, const Mesh& in, std::string* source, std::string* path) {
+  if (a.optim) {
+    *source = "--optim (the natural metric of " + a.input + ")";
+    return natural_metric(in);
+  }
+  const bool uniform = a.hsiz > 0;
+  std::vector<double> m = load_metric(in, a.input, uniform ? std::string() : a.metric,
+                                      uniform ? a.hsiz : a.opt.hmax, a.opt.log, path, uniform);
+  *source = !path->empty() ? *path : uniform ? "--hsiz " + number(a.hsiz) : "--hmax " + number(a.opt.hmax);
+  return m;
+}
+
 int run_adapt(AdaptArgs& a) {
+  if (a.defaults) return print_defaults();
+  if (a.input.empty()) throw InputError("adapt", 0, "give the input mesh (aniso adapt IN.mesh ...)");
+  check_size_options(a);
+  a.opt.insert = !a.noinsert;
+  a.opt.swap = !a.noswap;
+  a.opt.move = !a.nomove;
+  a.opt.freeze_boundary = a.nosurf;
   if (!a.function.empty()) return run_adapt_function(a);
   a.opt.log.verbosity = a.verbose;
   a.opt.detect_angles = !a.no_angle;
@@ -108,8 +161,8 @@ int run_adapt(AdaptArgs& a) {
   Stopwatch total;
   Stopwatch sw;
   const Mesh in = load_mesh(a.input, a.opt.log);
-  std::string metric_path;
-  std::vector<double> metric = load_metric(in, a.input, a.metric, a.opt.hmax, a.opt.log, &metric_path);
+  std::string metric_source, metric_path;
+  std::vector<double> metric = run_metric(a, in, &metric_source, &metric_path);
   const double t_read = sw.seconds();
   // outputs may never overwrite an input: checked before the work starts
   if (a.output.empty()) a.output = default_output_path(a.input);
@@ -120,7 +173,7 @@ int run_adapt(AdaptArgs& a) {
     if (!metric_path.empty()) check_output_is_not_input(out, metric_path);
   }
   if (!a.svg.empty() && in.dim != 2) throw InputError("--svg", 0, "pictures are planar: use --vtu for a tetrahedral mesh");
-  AdaptToMetricResult res = adapt_to_metric(in, std::move(metric), metric_path.empty() ? "--hmax" : metric_path, a.opt);
+  AdaptToMetricResult res = adapt_to_metric(in, std::move(metric), metric_source, a.opt);
 
   sw.restart();
   write_adapt_outputs(a, res.mesh, res.metric);
@@ -133,9 +186,12 @@ int run_adapt(AdaptArgs& a) {
     nlohmann::json j = adapt_report_json(adapt_run(res), times, total.seconds());
     j["input"] = a.input;
     j["output"] = a.output;
+    j["metric"] = {{"source", metric_source}, {"expected_elements", res.expected_elements}};
     std::printf("%s\n", j.dump().c_str());
   } else if (a.verbose >= 0) {
-    std::printf("%s", adapt_report_text(adapt_run(res), times, total.seconds(), a.input, a.output).c_str());
+    std::printf("metric  %s: about %.0f elements expected (%.3g MB)\n%s", metric_source.c_str(), res.expected_elements,
+                res.expected_elements * kBytesPerElement[in.dim] / 1e6,
+                adapt_report_text(adapt_run(res), times, total.seconds(), a.input, a.output).c_str());
   }
   if (!res.unmet.empty()) {
     std::fprintf(stderr, "aniso: targets not fully met: %s\n", res.unmet.c_str());
@@ -149,7 +205,7 @@ int run_adapt(AdaptArgs& a) {
 Command add_adapt(CLI::App& root) {
   auto args = std::make_shared<AdaptArgs>();
   CLI::App* app = root.add_subcommand("adapt", "adapt a triangle or tetrahedral mesh to a metric field (MMG options accepted), or to a function (--function)");
-  app->add_option("input", args->input, "input mesh (.mesh, .meshb, .msh)")->required();
+  app->add_option("input", args->input, "input mesh (.mesh, .meshb, .msh)");  // required but with --defaults
   app->add_option("--metric", args->metric,
                   "metric at the vertices (.sol/.solb tensor, or a scalar size; default: IN.solb, then IN.sol)");
   app->add_option("-o,--output", args->output, "output mesh (.mesh, .meshb, .msh); default IN.o.mesh");
@@ -175,6 +231,15 @@ Command add_adapt(CLI::App& root) {
   app->add_option("-v,--verbose", args->verbose, "verbosity: -1 quiet, 1 summary (default), 2 per pass");
   app->add_option("--function", args->function, "adapt to this expression of x, y (the a priori loop) instead of a metric");
   app->add_option("--cycles", args->cycles, "--function: cycles of (metric from f at the vertices; adapt), default 5");
+  app->add_option("--hsiz", args->hsiz, "one isotropic size everywhere, instead of a metric (MMG's -hsiz)");
+  app->add_flag("--optim", args->optim, "keep the input's own sizes: adapt to its natural metric (MMG's -optim)");
+  app->add_option("--max-elements", args->opt.max_elements,
+                  "refuse a metric whose unit mesh would have more elements than this (default 5e7)");
+  app->add_flag("--noinsert", args->noinsert, "no vertex inserted or removed: swaps and moves only (MMG's -noinsert)");
+  app->add_flag("--noswap", args->noswap, "no edge or face swapped (MMG's -noswap)");
+  app->add_flag("--nomove", args->nomove, "no vertex moved (MMG's -nomove)");
+  app->add_flag("--nosurf", args->nosurf, "the boundary kept as it is: no boundary vertex or facet changed (MMG's -nosurf)");
+  app->add_flag("--defaults", args->defaults, "print the parameters' defaults and exit (MMG's -val)");
   add_hessian_options(app, args->h, false);
   return {app, [args] { return run_adapt(*args); }};
 }

@@ -16,10 +16,10 @@ Mesh load_mesh(const std::string& path, const Log& log) {
 }
 
 std::vector<double> load_metric(const Mesh& mesh, const std::string& mesh_path, const std::string& metric_path,
-                                double fallback_h, const Log& log, std::string* used_path) {
+                                double fallback_h, const Log& log, std::string* used_path, bool no_file) {
   const int d = mesh.dim;
   const size_t stride = static_cast<size_t>(d * (d + 1) / 2);
-  std::string path = metric_path.empty() ? default_metric_path(mesh_path) : metric_path;
+  std::string path = no_file ? std::string() : metric_path.empty() ? default_metric_path(mesh_path) : metric_path;
   if (path.empty()) {
     if (!std::isfinite(fallback_h) || !(fallback_h > 0))
       throw InputError(mesh_path, 0, "no metric: give --metric FILE (or IN.sol beside the mesh), or --hmax H");

@@ -17,7 +17,12 @@ int main(int argc, char** argv) {
   // 13% lower on a 400k-tetrahedron run (202 → 175 MB), 11% on a 50k one.
   mallopt(M_MMAP_THRESHOLD, 128 * 1024);
   std::vector<std::string> args(argv + 1, argv + argc);
-  args = cli::translate_mmg_arguments(args);
+  try {
+    args = cli::translate_mmg_arguments(args);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "aniso: error: %s\n", e.what());
+    return cli::kBadInput;
+  }
   CLI::App root{"aniso: anisotropic mesh generation and adaptation (see README.md)", "aniso"};
   root.require_subcommand(1);
   root.set_version_flag("--version", "aniso 0.1.0");

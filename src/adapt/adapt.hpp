@@ -81,6 +81,10 @@ struct AdaptOptions {
   int finish_passes = D == 2 ? 3 : 2;
   double finish_below = D == 2 ? 0.85 : 0.55;
 
+  /// Which operators may run (MMG's -noinsert, -noswap, -nomove): without insertion no split,
+  /// collapse or merge; the sliver round, which uses all three, runs only when all are on.
+  bool insert = true, swap = true, move = true;
+
   /// Called after every phase with its name (tests pass check_mesh here).
   std::function<void(const SimplexMesh<D, D>&, const char* phase)> after_phase;
   Log log;

@@ -1,6 +1,7 @@
 #include "adapt/adapt_to_metric.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <utility>
 
@@ -11,6 +12,7 @@
 #include "mesh/edges.hpp"
 #include "metric/clip.hpp"
 #include "metric/complexity.hpp"
+#include "metric/eigen.hpp"
 #include "metric/gradation.hpp"
 #include "metric/spd.hpp"
 #include "model/metric_model.hpp"
@@ -66,6 +68,33 @@ void prepare_metric_field(const Mesh& mesh, int dim, std::vector<double>& metric
   }
 }
 
+/// InputError when the metric asks for more than `max_elements`, naming the vertex with the
+/// smallest size.
+template <int D>
+void refuse_too_many(const Mesh& mesh, const std::vector<double>& metric, const std::string& source, double expected,
+                     double max_elements) {
+  if (!(expected > max_elements)) return;
+  constexpr size_t kN = sym_size(D);
+  Index worst = 0;
+  double largest = 0;  // the largest eigenvalue over the vertices: 1 / (smallest size)²
+  for (Index v = 0; v < mesh.n_vertices(); ++v) {
+    const SymEigen<D> e = sym_eigen(Sym<D>::load(&metric[kN * static_cast<size_t>(v)]));
+    const double l = *std::max_element(e.values.begin(), e.values.end());
+    if (l > largest) {
+      largest = l;
+      worst = v;
+    }
+  }
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "asks for about %.3g elements (%.3g GB), more than --max-elements %.3g; its smallest size is %.3g, "
+                "at vertex %d (%.6g, %.6g%s)",
+                expected, expected * kBytesPerElement[D] / 1e9, max_elements, 1.0 / std::sqrt(largest), worst + 1,
+                mesh.point(worst)[0], mesh.point(worst)[1],
+                D == 3 ? (", " + std::to_string(mesh.point(worst)[2])).c_str() : "");
+  throw InputError(source, 0, buf);
+}
+
 /// Empty when the operators settled with at least 95% of the edges in [0.71, 1.41]; else why not.
 std::string unmet_targets(bool converged, int passes, double in_band) {
   if (!converged) return "the operators did not settle within " + std::to_string(passes) + " passes";
@@ -91,6 +120,30 @@ class NoField final : public MetricField<D> {
     return {};
   }
 };
+
+/// -nosurf: every boundary facet required for the run (no split, swap or collapse touches it)
+/// and its vertices fixed.
+template <int D>
+void freeze_boundary(SimplexMesh<D, D>& m) {
+  for (Index s = 0; s < static_cast<Index>(m.fref.size()); ++s) {
+    if (m.fref[s] == kNoFacet || !m.alive_cell(slot_cell<D>(s))) continue;
+    m.ftag[s] |= kTagRequiredEntity;
+    for (int k = 0; k < D; ++k) m.vtag[m.facet_vertex(s, k)] |= kTagRequired;
+  }
+}
+
+/// The required marks freeze_boundary added, off again: a later run without -nosurf is free.
+void unfreeze_boundary(const Mesh& in, Mesh& out) {
+  auto any = [](const std::vector<std::uint8_t>& tags, std::uint8_t bit) {
+    return std::any_of(tags.begin(), tags.end(), [bit](std::uint8_t t) { return (t & bit) != 0; });
+  };
+  auto clear = [](std::vector<std::uint8_t>& tags, std::uint8_t bit) {
+    for (auto& t : tags) t = static_cast<std::uint8_t>(t & ~bit);
+  };
+  if (!any(in.vertex_tags, kTagRequired)) clear(out.vertex_tags, kTagRequired);
+  if (!any(in.edge_tags, kTagRequiredEntity)) clear(out.edge_tags, kTagRequiredEntity);
+  if (!any(in.triangle_tags, kTagRequiredEntity)) clear(out.triangle_tags, kTagRequiredEntity);
+}
 
 template <int D>
 MetricPoint<D> vertex_point(const Mesh& mesh, const std::vector<double>& metric, Index v) {
@@ -135,6 +188,8 @@ AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric
   Stopwatch sw;
   check_input_mesh(mesh, D, opt.mesh_source);
   prepare_metric_field(mesh, D, metric, metric_source, opt);
+  res.expected_elements = expected_element_count(D, metric_complexity(mesh, metric));
+  refuse_too_many<D>(mesh, metric, metric_source, res.expected_elements, opt.max_elements);
   res.times.add("prepare", sw.seconds());
 
   sw.restart();
@@ -145,7 +200,7 @@ AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric
   if (!model.reads_logs()) background.skip_logarithms();
   // Room for the expected output (the metric's element count) with a margin, so that the arrays
   // grow rarely during the adaptation.
-  const double expected = expected_element_count(D, metric_complexity(mesh, metric));
+  const double expected = res.expected_elements;
   const double cap = std::min(1.6 * expected + 1.2 * work.n_cells(), 2e9);
   const Index vertices = static_cast<Index>(cap / (D == 2 ? 2 : 5)) + mesh.n_vertices();
   work.reserve(vertices, static_cast<Index>(cap));
@@ -155,6 +210,10 @@ AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric
   ao.engine.split_length = opt.split_length;
   ao.engine.collapse_length = 1.0 / opt.split_length;
   ao.engine.collapse_max_new_length = std::min(ao.engine.collapse_max_new_length, opt.split_length);
+  ao.insert = opt.insert;
+  ao.swap = opt.swap;
+  ao.move = opt.move;
+  if (opt.freeze_boundary) freeze_boundary(work);
   res.times.add("setup", sw.seconds());
   EngineRun run = run_engine(
       work, model,
@@ -176,6 +235,7 @@ AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric
   res.metric.assign(kN * static_cast<size_t>(res.mesh.n_vertices()), 0.0);
   for (Index v = 0; v < work.vertex_capacity(); ++v)
     if (run.old_to_new[v] != kNone) model.point(v, work.point(v)).m.store(&res.metric[kN * static_cast<size_t>(run.old_to_new[v])]);
+  if (opt.freeze_boundary) unfreeze_boundary(mesh, res.mesh);
   res.times.add("finish", sw.seconds());
   res.unmet = unmet_targets(res.engine.converged, res.engine.passes, res.after.in_band);
   return res;

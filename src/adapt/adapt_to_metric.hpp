@@ -36,6 +36,14 @@ struct AdaptToMetricOptions {
   /// Edges longer than this (in the metric) are split, shorter than its inverse collapsed: √2
   /// makes unit meshes; a smaller value trades more elements for a narrower length spread.
   double split_length = 1.4142135623730951;
+  /// A metric whose expected unit mesh has more elements than this is refused before any work
+  /// (the vertex asking for the smallest size is named): a stray tensor or a tiny --hmax would
+  /// otherwise refine for minutes into many gigabytes.
+  double max_elements = 5e7;
+  bool insert = true, swap = true, move = true;  ///< the operators that may run (MMG's -noinsert, …)
+  /// Every boundary facet and vertex kept as it is (MMG's -nosurf): treated as required during
+  /// the run, not marked required in the output.
+  bool freeze_boundary = false;
   std::string mesh_source = "input mesh";  ///< names the mesh in error messages
   Log log;
 };
@@ -48,7 +56,12 @@ struct AdaptToMetricResult {
   AdaptResult engine;          ///< operator counts, passes, convergence
   /// Empty when the targets were met; else why not (exit code 1 of the CLI).
   std::string unmet;
+  double expected_elements = 0;  ///< the metric's estimate of the unit mesh's count (∫√det M)
 };
+
+/// Bytes of memory per output element at the peak of a run, measured (bench/RESULTS.md): what
+/// the estimate printed before a run is made of.
+constexpr double kBytesPerElement[4] = {0, 0, 220, 520};
 
 /// Adapts a mesh of dimension D (2: planar triangles, 3: tetrahedra) to the vertex metric
 /// `metric` (stride sym_size(D), the Medit order). `metric_source` names the metric in error

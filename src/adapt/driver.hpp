@@ -366,12 +366,15 @@ AdaptResult adapt(SimplexMesh<D, D>& mesh, Model& model, const AdaptOptions<D>& 
   int quiet_passes = 0;
   for (int pass = 0; pass < opt.max_passes; ++pass) {
     res.passes = pass + 1;
-    const long ns = phase("split", [&] { return phases::split_round(eng, since.split, res.split, buf, opt); });
-    const long nc = phase("collapse", [&] { return phases::collapse_round(eng, since.collapse, res.collapse, buf, opt); });
-    const long nw = phase("swap", [&] {
+    const long ns = !opt.insert ? 0 : phase("split", [&] { return phases::split_round(eng, since.split, res.split, buf, opt); });
+    const long nc =
+        !opt.insert ? 0 : phase("collapse", [&] { return phases::collapse_round(eng, since.collapse, res.collapse, buf, opt); });
+    const long nw = !opt.swap ? 0 : phase("swap", [&] {
       return phases::swap_rounds(eng, since.swap, res.swap, opt.refine_swap_rounds, opt.refine_swap_below, buf);
     });
-    const long nm = phase("smooth", [&] { return phases::smooth_sweep(eng, SmoothGoal::kLength, since.smooth, res.smooth, buf); });
+    const long nm = !opt.move ? 0 : phase("smooth", [&] {
+      return phases::smooth_sweep(eng, SmoothGoal::kLength, since.smooth, res.smooth, buf);
+    });
     log_line("pass %2d: %7ld splits %7ld collapses %7ld swaps %7ld moves, %d cells (%.2f s)", pass + 1, ns, nc, nw, nm,
              mesh.n_cells(), pass_clock.seconds());
     pass_clock.restart();
@@ -387,22 +390,25 @@ AdaptResult adapt(SimplexMesh<D, D>& mesh, Model& model, const AdaptOptions<D>& 
   // first time (their stamp starts at 0).
   eng.set_smooth_min_move(opt.engine.smooth_min_move);
   for (int k = 0; k < opt.polish_passes; ++k) {
-    const long nw = phase("swap", [&] { return phases::swap_rounds(eng, since.swap, res.swap, 3, opt.polish_swap_below, buf); });
-    const long nm = phase("smooth", [&] {
+    const long nw =
+        !opt.swap ? 0 : phase("swap", [&] { return phases::swap_rounds(eng, since.swap, res.swap, 3, opt.polish_swap_below, buf); });
+    const long nm = !opt.move ? 0 : phase("smooth", [&] {
       return phases::smooth_sweep(eng, SmoothGoal::kLength, since.smooth, res.smooth, buf) +
              phases::smooth_sweep(eng, SmoothGoal::kQuality, since.quality, res.smooth, buf, opt.quality_smooth_below);
     });
     long nl = 0;
-    if (opt.length_optimization) nl += phase("smooth", [&] { return phases::length_round(eng, since.length, res.smooth, buf); });
-    if (opt.sliver_below > 0)
+    if (opt.length_optimization && opt.move) nl += phase("smooth", [&] { return phases::length_round(eng, since.length, res.smooth, buf); });
+    if (opt.sliver_below > 0 && opt.insert && opt.swap && opt.move)
       nl += phase("sliver", [&] { return phases::sliver_round(eng, opt.sliver_below, res.swap, res.smooth, res.collapse, buf); });
     log_line("polish %d: %7ld swaps %7ld moves %7ld slivers treated, %d cells", k + 1, nw, nm, nl, mesh.n_cells());
     if (nw == 0 && nm == 0 && nl == 0) break;
   }
   // Last, the worst elements: their vertices by compass search, then the swaps this unlocks.
   for (int k = 0; k < opt.finish_passes; ++k) {
-    const long no = phase("optimize", [&] { return phases::optimize_worst(eng, opt.finish_below, res.smooth, buf); });
-    const long nw = phase("swap", [&] { return phases::swap_rounds(eng, since.swap, res.swap, 2, opt.polish_swap_below, buf); });
+    const long no =
+        !opt.move ? 0 : phase("optimize", [&] { return phases::optimize_worst(eng, opt.finish_below, res.smooth, buf); });
+    const long nw =
+        !opt.swap ? 0 : phase("swap", [&] { return phases::swap_rounds(eng, since.swap, res.swap, 2, opt.polish_swap_below, buf); });
     if (no == 0 && nw == 0) break;
   }
   auto outcomes = [&](const char* name, const OpCounts& c) {
