@@ -362,7 +362,8 @@ AdaptResult adapt(SimplexMesh<D, D>& mesh, Model& model, const AdaptOptions<D>& 
   // Refine and coarsen with the mesh kept well shaped in between: swaps and a smoothing sweep
   // after every round of splits and collapses keep the next round's lengths meaningful.
   eng.set_smooth_min_move(opt.refine_min_move);
-  Stopwatch pass_clock;
+  Stopwatch pass_clock, run_clock;
+  double next_progress = 2.0;
   int quiet_passes = 0;
   for (int pass = 0; pass < opt.max_passes; ++pass) {
     res.passes = pass + 1;
@@ -378,6 +379,13 @@ AdaptResult adapt(SimplexMesh<D, D>& mesh, Model& model, const AdaptOptions<D>& 
     log_line("pass %2d: %7ld splits %7ld collapses %7ld swaps %7ld moves, %d cells (%.2f s)", pass + 1, ns, nc, nw, nm,
              mesh.n_cells(), pass_clock.seconds());
     pass_clock.restart();
+    // a long run says where it is, every 2 s or so (the per-pass lines above are verbosity 2)
+    if (opt.log.verbosity == 1 && run_clock.seconds() >= next_progress) {
+      char line[120];
+      std::snprintf(line, sizeof line, "adapting: pass %d, %d cells, %.0f s", pass + 1, mesh.n_cells(), run_clock.seconds());
+      opt.log.info(1, line);
+      next_progress = run_clock.seconds() + 2.0;
+    }
     // Settled: nothing left to split or collapse, or only a handful of edges trading places
     // (a split and a collapse of the same few edges) for several passes in a row.
     quiet_passes = ns + nc <= opt.settle_fraction * mesh.n_cells() ? quiet_passes + 1 : 0;
