@@ -187,11 +187,15 @@ int run_adapt(AdaptArgs& a) {
     j["input"] = a.input;
     j["output"] = a.output;
     j["metric"] = {{"source", metric_source}, {"expected_elements", res.expected_elements}};
+    if (res.boundary_deviation >= 0) j["boundary_deviation"] = res.boundary_deviation;
     std::printf("%s\n", j.dump().c_str());
   } else if (a.verbose >= 0) {
     std::printf("metric  %s: about %.0f elements expected (%.3g MB)\n%s", metric_source.c_str(), res.expected_elements,
                 res.expected_elements * kBytesPerElement[in.dim] / 1e6,
                 adapt_report_text(adapt_run(res), times, total.seconds(), a.input, a.output).c_str());
+    if (res.boundary_deviation >= 0)
+      std::printf("  boundary     edges within %.3g of the curved boundary (--hausd %g)\n", res.boundary_deviation,
+                  a.opt.hausd);
   }
   if (!res.unmet.empty()) {
     std::fprintf(stderr, "aniso: targets not fully met: %s\n", res.unmet.c_str());

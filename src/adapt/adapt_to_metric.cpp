@@ -10,6 +10,7 @@
 #include "mesh/adjacency_3d.hpp"
 #include "mesh/check.hpp"
 #include "mesh/edges.hpp"
+#include "metric/boundary_hausdorff.hpp"
 #include "metric/clip.hpp"
 #include "metric/complexity.hpp"
 #include "metric/eigen.hpp"
@@ -58,6 +59,9 @@ void prepare_metric_field(const Mesh& mesh, int dim, std::vector<double>& metric
   if (!(opt.hausd > 0)) throw InputError("--hausd", 0, "must be positive");
   if (!(opt.angle_deg >= 0 && opt.angle_deg <= 180)) throw InputError("--angle", 0, "must be in [0, 180] degrees");
   if (!(opt.split_length > 1.0)) throw InputError("--lmax", 0, "must be larger than 1");
+  // Curved boundaries: sizes along them whose chords stay within hausd (MMG's rule). Before the
+  // clip, so that hmin still bounds them, and before the gradation, which spreads them inwards.
+  intersect_boundary_hausdorff(mesh, metric, {opt.hausd, opt.angle_deg, opt.detect_angles});
   clip_metric_field(dim, metric, clip);
   if (opt.hgrad > 0) {
     if (opt.hgrad < 1) throw InputError("--hgrad", 0, "must be at least 1 (or -1 to turn gradation off)");
@@ -145,6 +149,26 @@ void unfreeze_boundary(const Mesh& in, Mesh& out) {
   if (!any(in.triangle_tags, kTagRequiredEntity)) clear(out.triangle_tags, kTagRequiredEntity);
 }
 
+/// The largest distance between a boundary edge and the curve the engine reconstructs through
+/// it (9 points per edge): how far the discrete boundary is from the smooth one, what --hausd
+/// bounds. Planar meshes; -1 in 3D (not measured yet).
+template <int D>
+double boundary_deviation(SimplexMesh<D, D>& m, const BoundaryOptions& options) {
+  if constexpr (D == 3) {
+    return -1;
+  } else {
+    const BoundaryRules<2, 2> rules(m, options);  // the tags of the run's classification stay
+    double worst = 0;
+    for (Index s = 0; s < static_cast<Index>(m.fref.size()); ++s) {
+      if (m.fref[s] == kNoFacet || !m.alive_cell(slot_cell<2>(s)) || !m.is_boundary_facet(s)) continue;
+      const Index a = m.facet_vertex(s, 0), b = m.facet_vertex(s, 1);
+      for (int k = 1; k < 10; ++k)
+        worst = std::max(worst, distance_to_segment(rules.curve_point(a, b, 0.1 * k), m.point(a), m.point(b)));
+    }
+    return worst;
+  }
+}
+
 template <int D>
 MetricPoint<D> vertex_point(const Mesh& mesh, const std::vector<double>& metric, Index v) {
   return MetricPoint<D>::with_metric(Vec<D>::load(mesh.point(v)), Sym<D>::load(&metric[sym_size(D) * static_cast<size_t>(v)]));
@@ -225,6 +249,7 @@ AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric
       },
       ao, true);
   for (const auto& p : run.engine.times.phases()) res.times.add(p.first, p.second);
+  res.boundary_deviation = boundary_deviation(work, ao.engine.boundary);
 
   sw.restart();
   res.mesh = std::move(run.mesh);

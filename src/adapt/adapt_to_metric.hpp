@@ -57,6 +57,9 @@ struct AdaptToMetricResult {
   /// Empty when the targets were met; else why not (exit code 1 of the CLI).
   std::string unmet;
   double expected_elements = 0;  ///< the metric's estimate of the unit mesh's count (∫√det M)
+  /// Largest distance of a boundary edge from the curved reconstruction through it (planar
+  /// meshes; -1: not measured).
+  double boundary_deviation = -1;
 };
 
 /// Bytes of memory per output element at the peak of a run, measured (bench/RESULTS.md): what
