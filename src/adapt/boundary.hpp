@@ -16,6 +16,7 @@
 ///   refresh(v)                   recomputes v's stored direction after it moved or appeared
 #include "adapt/simplex_mesh.hpp"
 #include "core/types.hpp"
+#include "core/vec.hpp"
 
 namespace aniso {
 
@@ -29,6 +30,18 @@ struct BoundaryOptions {
 template <int D, int A>
 inline bool is_fixed(const SimplexMesh<D, A>& mesh, Index v) {
   return (mesh.vtag[v] & (kTagCorner | kTagRequired)) != 0;
+}
+
+/// The unit tangent at p0, towards p1, of the parabola through p0, p1, p2 (chord-length
+/// parameters): the end tangent of a boundary curve at a corner, from its next two vertices.
+/// Exact on a parabola; reflecting the tangent at p1 about the chord p0p1 instead (a symmetric
+/// arc) was 1e-2 off on z = 1 + 0.3 x (1 − x) from a cube's corner at a third of its side.
+template <int D>
+inline Vec<D> end_tangent(const Vec<D>& p0, const Vec<D>& p1, const Vec<D>& p2) {
+  const Vec<D> d1 = p1 - p0, d2 = p2 - p1;
+  const double l1 = norm(d1), l2 = norm(d2);
+  const Vec<D> t = ((2 * l1 + l2) / (l1 * (l1 + l2))) * d1 - (l1 / (l2 * (l1 + l2))) * d2;
+  return (1.0 / norm(t)) * t;
 }
 
 template <int D, int A>

@@ -90,14 +90,26 @@ Vec2 BoundaryRules<2, 2>::curve_point(Index a, Index b, double s, bool* straight
     return pa + s * chord;
   }
   if (straight) *straight = false;
-  // At a corner the tangent is the chord; reflecting the other end's tangent about the chord
-  // instead gives a symmetric arc, which is what a smooth curve ending at a corner looks like.
+  // At a corner the tangent is the chord; the parabola through the corner and the next two
+  // curve vertices gives the curve's own end tangent (end_tangent); when there are no two, the
+  // other end's tangent reflected about the chord (a symmetric arc).
   const Vec2 ua = chord * (1.0 / len);
   auto reflect = [&](const Vec2& t) { return 2.0 * dot(t, ua) * ua - t; };
+  auto beyond = [&](Index x, Index from) {  // x's curve neighbour other than `from`
+    Index u, w;
+    if (!curve_neighbours(x, u, w)) return kNone;
+    return u == from ? w : u;
+  };
   const bool corner_a = is_fixed(m_, a), corner_b = is_fixed(m_, b);
   Vec2 t0 = ta, t1 = tb;
-  if (corner_a && !corner_b) t0 = reflect(tb);
-  if (corner_b && !corner_a) t1 = reflect(ta);
+  if (corner_a && !corner_b) {
+    const Index c = beyond(b, a);
+    t0 = c != kNone ? end_tangent(pa, pb, m_.point(c)) : reflect(tb);
+  }
+  if (corner_b && !corner_a) {
+    const Index c = beyond(a, b);
+    t1 = c != kNone ? -1.0 * end_tangent(pb, pa, m_.point(c)) : reflect(ta);
+  }
   const double s2 = s * s, s3 = s2 * s;
   const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
   return h00 * pa + (h10 * len) * t0 + h01 * pb + (h11 * len) * t1;

@@ -168,12 +168,45 @@ Vec3 shell_boundary_normal(const VolumeMesh& m, const Shell& sh) {
   return unit(sum);
 }
 
+/// Surface vertex u's normal mirrored in the bisecting plane of the chord u → a: the normal at
+/// a of a circular arc from u with u's normal (exact in slope on a parabola).
+Vec3 mirrored_normal(const VolumeMesh& m, Index a, Index u) {
+  const Vec3 e = unit(m.point(a) - m.point(u)), nu = m.direction(u);
+  return nu - (2 * dot(nu, e)) * e;
+}
+
 /// The normal the surface reconstruction uses at end `a` of the surface edge of `shell`: the
-/// vertex normal of a surface vertex, else (ridge, corner) the mean normal of the faces on the
-/// edge.
-Vec3 edge_end_normal(const VolumeMesh& m, Index a, const Shell& sh) {
+/// vertex normal of a surface vertex. A ridge or corner vertex has no normal of its own; the
+/// surface's there, on the shell's side, is the mean of its surface neighbours' normals on that
+/// side (faces of the shell's ref within the ridge angle of the shell's faces), each mirrored in
+/// the bisecting plane of its chord to a (the ends of a circular arc; exact in slope on a
+/// parabola). Without such neighbours, the mean normal of the faces on the edge: a chord's
+/// normal, with which a bent face reconstructed from ridges three cells apart sank 8e-3 below
+/// it.
+Vec3 edge_end_normal(const VolumeMesh& m, Index a, const Shell& sh, double cos_limit) {
   if (is_surface_vertex(m, a)) return m.direction(a);
-  return shell_boundary_normal(m, sh);
+  const Vec3 faces = shell_boundary_normal(m, sh);
+  int ref = kNoFacet;
+  for (int k = 0; k < sh.size() && ref == kNoFacet; ++k)
+    for (int e = 0; e < 2 && ref == kNoFacet; ++e) ref = m.fref[4 * sh.cells[k] + m.local_index(sh.cells[k], sh.ring_at(k + e))];
+  Ball ball;
+  m.gather_ball(a, ball);
+  Vec3 sum{{0, 0, 0}};
+  for (int k = 0; k < ball.size(); ++k)
+    for (int i = 0; i < 4; ++i) {
+      const Index s = 4 * ball.cells[k] + i;
+      if (i == ball.local[k] || m.fref[s] != ref) continue;
+      const Vec3 fn = unit(face_normal(m, s));
+      if (std::fabs(dot(fn, faces)) < cos_limit) continue;  // across a fold of the same ref
+      for (int j = 0; j < 3; ++j) {
+        const Index u = m.facet_vertex(s, j);
+        if (u == a || !is_surface_vertex(m, u)) continue;
+        Vec3 na = mirrored_normal(m, a, u);
+        if (dot(na, faces) < 0) na = -1.0 * na;
+        sum = sum + na;
+      }
+    }
+  return norm(sum) > 0 ? unit(sum) : faces;
 }
 
 /// The point at parameter s ∈ [0, 1] from a to b on the ridge curve through ridge edge ab (exactly
@@ -192,10 +225,24 @@ Vec3 ridge_curve_point(const VolumeMesh& m, Index a, Index b, double s) {
   if (sa <= kStraightSine && sb <= kStraightSine) {
     return pa + s * chord;
   }
-  // At a corner, reflect the other end's tangent about the chord: a symmetric arc.
+  // At a corner, the parabola through it and the next two ridge vertices (end_tangent); when
+  // the next one is a corner too, the other end's tangent reflected about the chord.
   auto reflect = [&](const Vec3& t) { return 2.0 * dot(t, u) * u - t; };
-  if (!ta_ok && tb_ok) ta = reflect(tb);
-  if (!tb_ok && ta_ok) tb = reflect(ta);
+  auto beyond = [&](Index x, Index from) {  // x's ridge neighbour other than `from`
+    Ball ball;
+    m.gather_ball(x, ball);
+    Index r[2];
+    if (ridge_neighbours(m, x, ball, r) != 2) return kNone;
+    return r[0] == from ? r[1] : r[0];
+  };
+  if (!ta_ok && tb_ok) {
+    const Index c = beyond(b, a);
+    ta = c != kNone ? end_tangent(pa, pb, m.point(c)) : reflect(tb);
+  }
+  if (!tb_ok && ta_ok) {
+    const Index c = beyond(a, b);
+    tb = c != kNone ? -1.0 * end_tangent(pb, pa, m.point(c)) : reflect(ta);
+  }
   const double s2 = s * s, s3 = s2 * s;
   const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
   return h00 * pa + (h10 * len) * ta + h01 * pb + (h11 * len) * tb;
@@ -263,9 +310,24 @@ bool lift_to_surface(const VolumeMesh& m, const Ball& ball, const Vec3& y, Vec3&
       for (int j = 0; j < 3; ++j) w[j] = dot(cross(q[(j + 1) % 3] - y, q[(j + 2) % 3] - y), n) / nn;
       if (w[0] < -1e-12 || w[1] < -1e-12 || w[2] < -1e-12) continue;
       const Vec3 un = (1.0 / std::sqrt(nn)) * n;
+      Index x[3];
+      for (int j = 0; j < 3; ++j) x[j] = p[Simplex<3>::kFacet[i][j]];
       for (int j = 0; j < 3; ++j) {
-        const Index x = p[Simplex<3>::kFacet[i][j]];
-        nq[j] = is_surface_vertex(m, x) ? m.direction(x) : un;
+        nq[j] = un;
+        if (is_surface_vertex(m, x[j])) {
+          nq[j] = m.direction(x[j]);
+        } else {
+          // a ridge or corner corner: the face's surface corners' normals mirrored to it, as
+          // edge_end_normal does (the face's own normal is a chord's)
+          Vec3 sum{{0, 0, 0}};
+          for (int o = 0; o < 3; ++o)
+            if (o != j && is_surface_vertex(m, x[o])) {
+              Vec3 mn = mirrored_normal(m, x[j], x[o]);
+              if (dot(mn, un) < 0) mn = -1.0 * mn;
+              sum = sum + mn;
+            }
+          if (norm(sum) > 0) nq[j] = unit(sum);
+        }
         if (dot(nq[j], un) < 0) nq[j] = -1.0 * nq[j];
       }
       out = pn_patch_point(q, nq, w);
@@ -349,14 +411,17 @@ Vec3 BoundaryRules<3, 3>::split_point(const Shell& sh, const Vec3& pa, const Vec
   const Vec3 chord = pa + s * (pb - pa);
   const Index a = sh.a, b = sh.b;
   const bool ridge = is_ridge_edge(m_, a, b);
-  const Vec3 na = ridge ? m_.direction(a) : edge_end_normal(m_, a, sh), nb = ridge ? m_.direction(b) : edge_end_normal(m_, b, sh);
+  const double cos_limit = std::cos(opt_.angle_deg * 3.14159265358979323846 / 180.0);
+  // the ends' directions: ridge tangents (a corner has none: the chord's) or surface normals
+  auto ridge_dir = [&](Index v) { return is_ridge_vertex(m_, v) ? m_.direction(v) : unit(pb - pa); };
+  const Vec3 na = ridge ? ridge_dir(a) : edge_end_normal(m_, a, sh, cos_limit),
+             nb = ridge ? ridge_dir(b) : edge_end_normal(m_, b, sh, cos_limit);
   const Vec3 x = ridge ? ridge_curve_point(m_, a, b, s) : surface_curve_point(pa, pb, na, nb, s);
   // A smooth surface (end normals, or ridge tangents, within the ridge angle) is followed: the
   // sizes from --hausd make its chords short enough (metric/boundary_hausdorff.hpp); clamping the
   // bow there kept a coarse sphere's new vertices near its old flat faces (1.8e-2 off at
   // hausd 1e-3). A fold (a sharper turn, only possible under --no-angle or at a corner's edge)
   // is rounded off by at most hausd.
-  const double cos_limit = std::cos(opt_.angle_deg * 3.14159265358979323846 / 180.0);
   const double c = std::fabs(dot(na, nb)) / (norm(na) * norm(nb));
   if (c >= cos_limit) return x;
   const Vec3 bow = x - chord;

@@ -15,10 +15,12 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 /// The unit length along a curve of curvature κ: edges are kept up to √2 of it, and a chord of
-/// √2 h strays (√2 h)² κ / 8 = h² κ / 4 from the curve. That is held to 0.8 ε: the new vertices
-/// lie on a reconstruction of the input's boundary, not on the exact curve, and the rest is left
-/// for its own error (8% of ε for a circle given by 26 vertices at ε = 1e-4 of the radius 0.3).
-double chord_size(double hausd, double kappa) { return std::sqrt(3.2 * hausd / kappa); }
+/// √2 h strays (√2 h)² κ / 8 = h² κ / 4 from the curve. That is held to 0.6 ε: the new vertices
+/// lie on a reconstruction of the input's boundary, not on the exact curve, and the metric
+/// between boundary vertices is interpolated; the rest of ε is for those. Measured: a circle
+/// given by 26 to 32 vertices, ε = 1e-4 of the radius 0.2 to 1, ends within 0.69–0.83 ε (at 0.8 ε
+/// instead, the unequally spaced 32 reached 1.02 ε).
+double chord_size(double hausd, double kappa) { return std::sqrt(2.4 * hausd / kappa); }
 
 /// The largest side of the bounding box: a size that constrains nothing.
 double extent(const Mesh& mesh) {
@@ -94,8 +96,45 @@ void surface_metric(const Mesh& mesh, const BoundaryHausdorffOptions& o, std::ve
     }
   }
   const double cos_limit = std::cos(o.angle_deg * kPi / 180.0), far = extent(mesh);
+  // Ridges: surface edges whose two faces differ in ref or turn by more than the ridge angle
+  // (or that have not two faces); a vertex with two ridge edges lies on a ridge curve, whose
+  // curvature (the circle through it and its two ridge neighbours) sizes it along the ridge.
+  std::map<std::pair<Index, Index>, std::vector<Index>> edge_faces;
+  for (Index f = 0; f < mesh.n_triangles(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const Index a = mesh.triangles[3 * static_cast<size_t>(f) + k], b = mesh.triangles[3 * static_cast<size_t>(f) + (k + 1) % 3];
+      edge_faces[{std::min(a, b), std::max(a, b)}].push_back(f);
+    }
+  std::vector<std::vector<Index>> ridge(nv);
+  for (const auto& [e, fs] : edge_faces) {
+    bool is_ridge = fs.size() != 2;
+    if (!is_ridge) {
+      const Vec3 n0 = face_normal(fs[0]), n1 = face_normal(fs[1]);
+      is_ridge = mesh.triangle_ref[fs[0]] != mesh.triangle_ref[fs[1]] ||
+                 (o.detect_angles && std::fabs(dot(n0, n1)) < cos_limit * norm(n0) * norm(n1));
+    }
+    if (!is_ridge) continue;
+    ridge[e.first].push_back(e.second);
+    ridge[e.second].push_back(e.first);
+  }
   for (Index v = 0; v < nv; ++v) {
     if (faces[v].empty() || (mesh.vertex_tags[v] & (kTagCorner | kTagRequired))) continue;
+    if (!ridge[v].empty()) {
+      if (ridge[v].size() != 2) continue;  // a corner of the ridges
+      const Vec3 pv = Vec3::load(mesh.point(v)), pu = Vec3::load(mesh.point(ridge[v][0])),
+                 pw = Vec3::load(mesh.point(ridge[v][1]));
+      const Vec3 a = pv - pu, b = pw - pv, c = pw - pu;
+      if (o.detect_angles && dot(a, b) < cos_limit * norm(a) * norm(b)) continue;  // the ridge turns: a corner
+      const double kappa = 2 * norm(cross(a, c)) / (norm(a) * norm(b) * norm(c));
+      if (!(kappa > 0)) continue;  // a straight ridge
+      const double h = chord_size(o.hausd, kappa);
+      const Vec3 t = (1.0 / norm(c)) * c;
+      Sym3 m;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j <= i; ++j) m(i, j) = t[i] * t[j] / (h * h) + ((i == j) - t[i] * t[j]) / (far * far);
+      m.store(&out[6 * static_cast<size_t>(v)]);
+      continue;
+    }
     const double ln = norm(normal[v]);
     if (!(ln > 0)) continue;
     const Vec3 n = (1.0 / ln) * normal[v];

@@ -1,17 +1,21 @@
 #pragma once
 /// Sizes along a curved boundary from the Hausdorff bound, as MMG's -hausd: a chord of length
-/// h of a curve of curvature κ strays h²κ/8 from it; the unit size is h = √(3.2ε/κ), so that the
-/// longest edges kept (√2 in the metric) stay within 0.8ε of the curve, the rest being left for
-/// the error of the boundary's reconstruction on which new vertices go.
+/// h of a curve of curvature κ strays h²κ/8 from it; the unit size is h = √(2.4ε/κ), so that the
+/// longest edges kept (√2 in the metric) stay within 0.6ε of the curve, the rest being left for
+/// the error of the boundary's reconstruction on which new vertices go. That reconstruction is
+/// the input's: a curve given by too few vertices (a circle by 16, at ε = 1e-4 of its radius 0.3)
+/// is itself farther than ε from the true one, which only exact geometry can fix.
 /// The curvature is the discrete boundary's own, at each of its smooth vertices:
 ///   2D: the circle through a vertex and its two boundary neighbours (Menger curvature);
 ///   3D: the largest normal curvature towards its boundary neighbours, 2 |n·(u − v)| / |u − v|²,
 ///       with n the vertex normal (area-weighted face normals).
-/// Corners, ridge vertices (the boundary turns there by more than the ridge angle, or its refs
+///   3D ridges (edges whose faces turn by more than the ridge angle or change ref): the circle
+///       through a ridge vertex and its two ridge neighbours, along the ridge.
+/// Corners (the boundary or a ridge turns there by more than the ridge angle, or its refs
 /// change) and straight or flat parts get no size. The size holds along the boundary only
-/// (along the curve in 2D, in the tangent plane in 3D): across it the tensor asks for nothing
-/// smaller than the mesh's extent, so its intersection with a field keeps the field's normal
-/// sizes. Pure function of the mesh.
+/// (along the curve in 2D, in the tangent plane or along the ridge in 3D): across it the tensor
+/// asks for nothing smaller than the mesh's extent, so its intersection with a field keeps the
+/// field's normal sizes. Pure function of the mesh.
 #include <vector>
 
 #include "mesh/mesh.hpp"

@@ -167,6 +167,73 @@ TEST(Adapt3D, RequiredVerticesAndTrianglesStay) {
   EXPECT_TRUE(check_mesh(r.mesh).ok());
 }
 
+TEST(Adapt3D, HausdRefinesACurvedFaceUntilItsTrianglesAreWithinIt) {
+  // the bent top z = 1 + 0.3 x (1 − x) (curvature about 0.6) under a coarse metric (0.3): only
+  // --hausd asks for more surface vertices; 21 points of every top triangle are checked. (From
+  // 6 cells across, the reconstruction next to the ridges, one-sided, is itself 6e-4 to 2e-3
+  // off the surface: a tighter hausd there needs the exact surface.)
+  Mesh start = cube_grid(6, 6, 6);
+  auto top = [](double x) { return 1.0 + 0.3 * x * (1 - x); };
+  for (Index v = 0; v < start.n_vertices(); ++v) start.point(v)[2] *= top(start.point(v)[0]);
+  const MetricFn f = [](const Vec3&) { return Sym3::identity(1 / (0.3 * 0.3)); };
+  for (double hausd : {3e-3}) {
+    AdaptToMetricOptions o = checked();
+    o.hausd = hausd;
+    AdaptToMetricResult r = adapt_to_metric<3>(start, sample(start, f), "analytic", o);
+    EXPECT_TRUE(check_mesh(r.mesh).ok());
+    double worst = 0;
+    for (Index i = 0; i < r.mesh.n_triangles(); ++i) {
+      if (r.mesh.triangle_ref[i] != 6) continue;
+      const double *a = r.mesh.point(r.mesh.triangles[3 * i]), *b = r.mesh.point(r.mesh.triangles[3 * i + 1]),
+                   *c = r.mesh.point(r.mesh.triangles[3 * i + 2]);
+      for (int u = 0; u <= 5; ++u)
+        for (int w = 0; u + w <= 5; ++w) {
+          double p[3];
+          for (int d = 0; d < 3; ++d) p[d] = (u * a[d] + w * b[d] + (5 - u - w) * c[d]) / 5;
+          worst = std::max(worst, std::fabs(p[2] - top(p[0])));
+        }
+    }
+    EXPECT_LT(worst, hausd) << "hausd " << hausd;
+  }
+}
+
+TEST(Adapt3D, HausdRefinesASphereUntilItsTrianglesAreWithinIt) {
+  // the cube [-1, 1]³ blown up onto the unit ball (p |p|∞ / |p|), 6 cells across: a smooth
+  // surface with no ridge; the metric (0.5) asks for nothing on it
+  Mesh start = cube_grid(8, 8, 8, std::vector<double>{-1, -1, -1}.data(), std::vector<double>{1, 1, 1}.data());
+  for (Index v = 0; v < start.n_vertices(); ++v) {
+    double* p = start.point(v);
+    const double inf = std::max({std::fabs(p[0]), std::fabs(p[1]), std::fabs(p[2])});
+    const double l = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    if (l > 0)
+      for (int d = 0; d < 3; ++d) p[d] *= inf / l;
+    start.vertex_tags[v] = 0;
+  }
+  for (int& r : start.triangle_ref) r = 1;
+  ASSERT_TRUE(check_mesh(start).ok());
+  const MetricFn f = [](const Vec3&) { return Sym3::identity(1 / (0.5 * 0.5)); };
+  for (double hausd : {3e-3, 1e-3}) {
+    AdaptToMetricOptions o = checked();
+    o.hausd = hausd;
+    o.hgrad = 1.3;  // the surface's sizes spread inwards, as by default
+    AdaptToMetricResult r = adapt_to_metric<3>(start, sample(start, f), "analytic", o);
+    EXPECT_TRUE(check_mesh(r.mesh).ok());
+    double worst = 0;
+    for (Index i = 0; i < r.mesh.n_triangles(); ++i) {
+      const double *a = r.mesh.point(r.mesh.triangles[3 * i]), *b = r.mesh.point(r.mesh.triangles[3 * i + 1]),
+                   *c = r.mesh.point(r.mesh.triangles[3 * i + 2]);
+      for (int u = 0; u <= 5; ++u)
+        for (int w = 0; u + w <= 5; ++w) {
+          double p[3];
+          for (int d = 0; d < 3; ++d) p[d] = (u * a[d] + w * b[d] + (5 - u - w) * c[d]) / 5;
+          worst = std::max(worst, std::fabs(std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - 1));
+        }
+    }
+    EXPECT_LT(worst, hausd) << "hausd " << hausd;
+    EXPECT_GT(worst, 0.2 * hausd) << "hausd " << hausd;  // and not refined far beyond it
+  }
+}
+
 TEST(Adapt3D, CurvedTopFaceStaysOnItsSurfaceWithinHausd) {
   // the top of the cube bent into z = 1 + 0.3 x (1 − x), a cylinder-like surface
   Mesh start = cube_grid(4, 4, 4);

@@ -81,5 +81,55 @@ TEST(CurvedBoundary, CoarseningStopsWhereTheChordWouldLeaveTheCircleByMoreThanHa
   EXPECT_LT(max_radius_error(r.mesh), 0.01 * opt.hausd);
 }
 
+/// Largest distance to the unit circle over 11 points of every boundary edge (ends included).
+double max_edge_distance_to_circle(const Mesh& m) {
+  double e = 0;
+  for (Index k = 0; k < m.n_edges(); ++k) {
+    const double* p = m.point(m.edges[2 * k]);
+    const double* q = m.point(m.edges[2 * k + 1]);
+    for (int i = 0; i <= 10; ++i) {
+      const double s = 0.1 * i;
+      e = std::max(e, std::fabs(std::hypot(p[0] + s * (q[0] - p[0]), p[1] + s * (q[1] - p[1])) - 1.0));
+    }
+  }
+  return e;
+}
+
+TEST(CurvedBoundary, EveryBoundaryEdgeEndsWithinHausdOfTheCircle) {
+  // 32 boundary edges of 0.2 (sagitta 5e-3) and a metric of 0.2: only --hausd asks for more
+  // boundary vertices, MMG's rule
+  const Mesh start = unit_disc(8);
+  for (double hausd : {1e-3, 1e-4}) {
+    AdaptToMetricOptions opt;
+    opt.hausd = hausd;
+    opt.check_each_phase = true;
+    opt.log.verbosity = 0;
+    const AdaptToMetricResult r = adapt_to_metric<2>(start, testing::isotropic_metric(start, 0.2), "isotropic", opt);
+    EXPECT_TRUE(check_mesh(r.mesh).ok());
+    const double d = max_edge_distance_to_circle(r.mesh);
+    EXPECT_LT(d, hausd) << "hausd " << hausd;
+    // not far below it either: the rule does not over-refine (sagitta of the longest kept
+    // edge at 0.6 hausd, most edges shorter)
+    EXPECT_GT(d, 0.2 * hausd) << "hausd " << hausd;
+    // the reported deviation is the same measure on the engine's reconstruction
+    EXPECT_GT(r.boundary_deviation, 0.5 * d);
+    EXPECT_LT(r.boundary_deviation, hausd);
+  }
+}
+
+TEST(CurvedBoundary, StraightSidesGetNoHausdorffSizes) {
+  // a square has no curvature: --hausd changes nothing on it
+  const Mesh start = square_grid(6, 6);
+  AdaptToMetricOptions loose, tight;
+  loose.log.verbosity = tight.log.verbosity = 0;
+  loose.hausd = 0.1;
+  tight.hausd = 1e-6;
+  const AdaptToMetricResult a = adapt_to_metric<2>(start, testing::isotropic_metric(start, 0.3), "iso", loose);
+  const AdaptToMetricResult b = adapt_to_metric<2>(start, testing::isotropic_metric(start, 0.3), "iso", tight);
+  EXPECT_EQ(a.mesh.n_edges(), b.mesh.n_edges());
+  EXPECT_EQ(a.mesh.n_triangles(), b.mesh.n_triangles());
+  EXPECT_LT(b.boundary_deviation, 1e-12);  // the chords themselves
+}
+
 }  // namespace
 }  // namespace aniso
