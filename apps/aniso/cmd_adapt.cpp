@@ -47,6 +47,13 @@ void write_adapt_outputs(const AdaptArgs& a, const Mesh& mesh, const std::vector
   batch.commit();
 }
 
+/// The output paths, before any work: a directory that exists and is writable, a known extension.
+void check_adapt_outputs(const AdaptArgs& a) {
+  check_output_path(a.output, {".mesh", ".meshb", ".msh", ".vtu"});
+  if (!a.vtu.empty()) check_output_path(a.vtu, {".vtu"});
+  if (!a.svg.empty()) check_output_path(a.svg, {".svg"});
+}
+
 /// aniso adapt --function EXPR: cycles of (Hessian metric of f at the vertices; adapt).
 int run_adapt_function(AdaptArgs& a) {
   if (!a.metric.empty()) throw InputError("--metric", 0, "give --metric or --function, not both");
@@ -68,8 +75,9 @@ int run_adapt_function(AdaptArgs& a) {
   fo.adapt = a.opt;
   fo.cycles = a.cycles;
   Stopwatch total;
-  const Mesh in = load_mesh(a.input, a.opt.log);
   if (a.output.empty()) a.output = default_output_path(a.input);
+  check_adapt_outputs(a);
+  const Mesh in = load_mesh(a.input, a.opt.log);
   for (const std::string& out : {a.output, sibling_sol_path(a.output), a.vtu, a.svg})
     if (!out.empty()) check_output_is_not_input(out, a.input);
   if (in.dim != 2 || in.n_tetrahedra() > 0) throw InputError(a.input, 0, "aniso adapt --function adapts planar triangle meshes");
@@ -160,6 +168,8 @@ int run_adapt(AdaptArgs& a) {
   a.opt.hgrad_space = a.hgrad_space == "metric" ? GradationSpace::kMetric : GradationSpace::kMixed;
   Stopwatch total;
   Stopwatch sw;
+  if (a.output.empty()) a.output = default_output_path(a.input);
+  check_adapt_outputs(a);
   const Mesh in = load_mesh(a.input, a.opt.log);
   std::string metric_source, metric_path;
   std::vector<double> metric = run_metric(a, in, &metric_source, &metric_path);

@@ -20,6 +20,8 @@ Command add_convert(CLI::App& root) {
   return {app, [args] {
             Log log;
             log.verbosity = args->verbose;
+            check_output_path(args->output, {".mesh", ".meshb", ".msh", ".vtu"});
+            check_output_is_not_input(args->output, args->input);
             const Mesh m = load_mesh(args->input, log);
             write_mesh(args->output, m);
             return static_cast<int>(kDone);

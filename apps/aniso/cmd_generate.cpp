@@ -21,6 +21,7 @@ Command add_generate(CLI::App& root) {
   app->add_option("n", args->n, "subdivisions per side")->required()->check(CLI::Range(1, 2000));
   app->add_option("-o,--output", args->output, "output mesh (.mesh, .meshb, .msh, .vtu)")->required();
   return {app, [args] {
+            check_output_path(args->output, {".mesh", ".meshb", ".msh", ".vtu"});
             const Mesh m = args->shape == "square" ? square_grid(args->n, args->n)
                                                    : cube_grid(args->n, args->n, args->n);
             write_mesh(args->output, m);

@@ -44,9 +44,11 @@ int run_hde(HdeArgs& a) {
   a.opt.detect_angles = !a.no_angle;
   a.opt.check_each_phase = a.check;
   Stopwatch total;
+  if (a.output.empty()) a.output = default_output_path(a.input);
+  check_output_path(a.output, {".mesh", ".meshb", ".msh", ".vtu"});  // before any work
+  if (!a.svg.empty()) check_output_path(a.svg, {".svg"});
   const Mesh in = load_mesh(a.input, a.opt.log);
   if (in.dim != 2 || in.n_tetrahedra() > 0) throw InputError(a.input, 0, "hde adapts planar triangle meshes");
-  if (a.output.empty()) a.output = default_output_path(a.input);
   check_output_is_not_input(a.output, a.input);
   const std::unique_ptr<LiftSource2> source = make_source(a, in, a.opt.log);
   const HdeResult r = adapt_hde(in, *source, a.opt);

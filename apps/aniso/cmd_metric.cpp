@@ -248,8 +248,7 @@ int run_metric(MetricArgs& a) {
     throw InputError("aniso metric", 0,
                      "give exactly one of --function/--field (Hessian), --natural, --interface, --sizes/--tensor, --intersect");
   if (!a.field.empty() && !a.function.empty()) throw InputError("--field", 0, "give --field or --function, not both");
-  const std::string ext = a.output.size() > 4 ? a.output.substr(a.output.find_last_of('.') + 1) : "";
-  if (ext != "sol" && ext != "solb") throw InputError(a.output, 0, "the output metric must be a .sol or .solb file");
+  check_output_path(a.output, {".sol", ".solb"});  // before any work
   check_output_is_not_input(a.output, a.input);
   for (const std::string& p : {a.field, a.interface_field})
     if (!p.empty()) check_output_is_not_input(a.output, p);

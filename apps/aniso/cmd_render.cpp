@@ -29,6 +29,8 @@ int run_render(const RenderArgs& a) {
   o.width = a.width;
   Log log;
   log.verbosity = a.verbose;
+  check_output_path(a.output, {".svg", ".png"});  // before any work
+  check_output_is_not_input(a.output, a.input);
   const Mesh mesh = load_mesh(a.input, log);
   if (mesh.dim != 2) throw InputError(a.input, 0, "render draws planar meshes only");
   std::vector<double> quality;

@@ -8,6 +8,7 @@
 
 #include "cli.hpp"
 #include "core/error.hpp"
+#include "io/temporaries.hpp"
 
 int main(int argc, char** argv) {
   using namespace aniso;
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   // then serves the next ones from the heap, which keeps the freed ones resident: peak memory
   // 13% lower on a 400k-tetrahedron run (202 → 175 MB), 11% on a 50k one.
   mallopt(M_MMAP_THRESHOLD, 128 * 1024);
+  install_temporary_cleanup();  // an interrupted run leaves no temporary outputs behind
   std::vector<std::string> args(argv + 1, argv + argc);
   try {
     args = cli::translate_mmg_arguments(args);

@@ -1,5 +1,7 @@
 #include "io/mesh_io.hpp"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -10,6 +12,7 @@
 #include "io/medit.hpp"
 #include "io/output.hpp"
 #include "io/reader.hpp"
+#include "io/temporaries.hpp"
 #include "io/vtu.hpp"
 
 namespace aniso {
@@ -71,6 +74,7 @@ void check_output_is_not_input(const std::string& output, const std::string& inp
 }
 
 OutputBatch::~OutputBatch() {
+  for (int s : slots_) unregister_temporary(s);
   if (committed_) return;
   for (const auto& e : entries_) std::remove(e.second.c_str());
 }
@@ -79,8 +83,32 @@ std::string OutputBatch::add(const std::string& final_path) {
   ANISO_CHECK(!committed_, "OutputBatch::add after commit");
   for (const auto& e : entries_)
     if (e.first == final_path) throw InputError(final_path, 0, "the same output is given twice");
+  check_output_path(final_path);
   entries_.emplace_back(final_path, io_detail::temporary_path_for(final_path));
+  slots_.push_back(register_temporary(entries_.back().second, final_path));
   return entries_.back().second;
+}
+
+void check_output_path(const std::string& path, const std::vector<std::string>& extensions) {
+  if (path.empty()) throw InputError("output", 0, "empty file name");
+  if (!extensions.empty()) {
+    const std::string ext = io_detail::extension_of(path);
+    bool known = false;
+    std::string list;
+    for (const std::string& e : extensions) {
+      known = known || e == ext;
+      list += (list.empty() ? "" : ", ") + e;
+    }
+    if (!known)
+      throw InputError(path, 0, (ext.empty() ? std::string("no file extension") : "unknown extension '" + ext + "'") +
+                                    " (expected " + list + ")");
+  }
+  const fs::path dir = fs::path(path).parent_path();
+  const std::string d = dir.empty() ? "." : dir.string();
+  std::error_code ec;
+  if (!fs::is_directory(d, ec)) throw InputError(path, 0, "the directory " + d + " does not exist");
+  if (access(d.c_str(), W_OK) != 0) throw InputError(path, 0, "the directory " + d + " is not writable");
+  if (fs::is_directory(path, ec)) throw InputError(path, 0, "is a directory");
 }
 
 void OutputBatch::commit() {

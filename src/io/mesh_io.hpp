@@ -63,7 +63,12 @@ class OutputBatch {
 
  private:
   std::vector<std::pair<std::string, std::string>> entries_;  ///< (final, temporary)
+  std::vector<int> slots_;                                    ///< in the temporaries' registry
   bool committed_ = false;
 };
+
+/// Before any work: InputError (naming `path`) unless its directory exists and is writable,
+/// `path` is not a directory, and (when `extensions` is not empty) it ends in one of them.
+void check_output_path(const std::string& path, const std::vector<std::string>& extensions = {});
 
 }  // namespace aniso

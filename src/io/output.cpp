@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "io/reader.hpp"
+#include "io/temporaries.hpp"
 
 namespace aniso::io_detail {
 
@@ -26,18 +27,26 @@ std::string temporary_path_for(const std::string& final_path) {
   return dir + "." + stem + ".tmp-" + hex + name.substr(stem.size());
 }
 
-OutputFile::OutputFile(const std::string& final_path)
-    : final_path_(final_path), temp_path_(temporary_path_for(final_path)), buf_(kBuffer) {
+OutputFile::OutputFile(const std::string& final_path) : final_path_(final_path), buf_(kBuffer) {
+  // A batch's temporary is already one: written directly (no temporary of a temporary).
+  own_temp_ = !is_registered_temporary(final_path);
+  temp_path_ = own_temp_ ? temporary_path_for(final_path) : final_path;
+  if (own_temp_) slot_ = register_temporary(temp_path_, final_path);
   file_ = std::fopen(temp_path_.c_str(), "wb");
-  if (!file_)
-    throw InputError(final_path_, 0,
-                     std::string("cannot create output file: ") + std::strerror(errno));
+  if (!file_) {
+    const std::string why = std::strerror(errno);
+    unregister_temporary(slot_);
+    throw InputError(user_path(final_path_), 0, "cannot create output file: " + why);
+  }
 }
 
 OutputFile::~OutputFile() {
   if (committed_) return;
   if (file_) std::fclose(file_);
-  std::remove(temp_path_.c_str());
+  if (own_temp_) {
+    std::remove(temp_path_.c_str());
+    unregister_temporary(slot_);
+  }
 }
 
 void OutputFile::write_raw(const char* p, std::size_t n) {
@@ -80,10 +89,13 @@ void OutputFile::commit() {
   const int close_status = std::fclose(file_);
   file_ = nullptr;
   if (failed_ || close_status != 0)
-    throw InputError(final_path_, 0, "write failed (disk full or I/O error)");
-  if (std::rename(temp_path_.c_str(), final_path_.c_str()) != 0)
-    throw InputError(final_path_, 0, std::string("cannot rename the temporary output onto it: ") +
-                                         std::strerror(errno));
+    throw InputError(user_path(final_path_), 0, "write failed (disk full or I/O error)");
+  if (own_temp_) {
+    if (std::rename(temp_path_.c_str(), final_path_.c_str()) != 0)
+      throw InputError(final_path_, 0, std::string("cannot rename the temporary output onto it: ") +
+                                           std::strerror(errno));
+    unregister_temporary(slot_);
+  }
   committed_ = true;
 }
 

@@ -72,6 +72,8 @@ class OutputFile {
   std::uint64_t flushed_ = 0;
   bool failed_ = false;
   bool committed_ = false;
+  bool own_temp_ = true;  ///< false: the destination is a batch's temporary, written directly
+  int slot_ = -1;         ///< in the temporaries' registry
 };
 
 }  // namespace aniso::io_detail
