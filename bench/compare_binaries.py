@@ -128,6 +128,12 @@ def section_function(bins, w, hde):
     return rows
 
 
+def u_sol(outdir):
+    """u of a solve: u.sol (solution.sol before it was renamed, for older binaries)."""
+    p = os.path.join(outdir, "u.sol")
+    return p if os.path.exists(p) else os.path.join(outdir, "solution.sol")
+
+
 def solve_at_count(binary, problem, method, w, tag, target=4400):
     """aniso solve, the target corrected (at most 3 more runs) until the count is 4400 ± 5%."""
     asked, best = target, None
@@ -175,7 +181,7 @@ def section_solve(bins, w):
     json.dump(pf, open(refp, "w"))
     log("solve: reference")
     run([bins[-1][1], "solve", refp, "-o", os.path.join(w, "ref"), "--cycles", "0", "-v", "-1"])
-    against = {"convection_diffusion": ["--reference", os.path.join(w, "ref", "solution.mesh"), os.path.join(w, "ref", "solution.sol")],
+    against = {"convection_diffusion": ["--reference", os.path.join(w, "ref", "solution.mesh"), u_sol(os.path.join(w, "ref"))],
                "boundary_layers": ["--exact", json.load(open(os.path.join(ex, "boundary_layers.json")))["exact"]]}
     rows = []
     for prob in ("convection_diffusion", "boundary_layers"):
@@ -186,7 +192,7 @@ def section_solve(bins, w):
                 if "dir" not in r:
                     rows.append([prob, method, name, "failed: %s" % r.get("msg", ""), "", "", ""])
                     continue
-                p, _ = run([b, "compare", os.path.join(r["dir"], "solution.mesh"), os.path.join(r["dir"], "solution.sol")] + against[prob] + ["--json", "-v", "-1"])
+                p, _ = run([b, "compare", os.path.join(r["dir"], "solution.mesh"), u_sol(r["dir"])] + against[prob] + ["--json", "-v", "-1"])
                 c = json.loads(p.stdout)
                 rows.append([prob, method, name, c["elements"], "%.3e" % c["e_tot"], "%.3g" % c["sigma_max"],
                              "%.2f%s" % (r["wall"], "" if r["asked"] == 4400 else " (--target %d)" % r["asked"])])

@@ -96,7 +96,7 @@ def aniso_solve(problem, outdir, extra):
     p, wall = run([ANISO, "solve", problem, "-o", outdir, "--json", "-v", "-1", *extra])
     report = json.loads(p.stdout) if p.returncode in (0, 1) and p.stdout.strip() else None
     return {"rc": p.returncode, "msg": first_line(p.stderr), "report": report, "wall": wall,
-            "mesh": os.path.join(outdir, "solution.mesh"), "sol": os.path.join(outdir, "solution.sol")}
+            "mesh": os.path.join(outdir, "solution.mesh"), "sol": os.path.join(outdir, "u.sol") if os.path.exists(os.path.join(outdir, "u.sol")) else os.path.join(outdir, "solution.sol")}
 
 
 def aniso_per_cycle(report):

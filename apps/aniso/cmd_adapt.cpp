@@ -147,7 +147,11 @@ std::vector<double> run_metric(const AdaptArgs& a, const Mesh& in, std::string* 
   const bool uniform = a.hsiz > 0;
   std::vector<double> m = load_metric(in, a.input, uniform ? std::string() : a.metric,
                                       uniform ? a.hsiz : a.opt.hmax, a.opt.log, path, uniform);
-  *source = !path->empty() ? *path : uniform ? "--hsiz " + number(a.hsiz) : "--hmax " + number(a.opt.hmax);
+  *source = !path->empty() ? *path + (a.metric.empty() ? " (found beside the mesh)" : "")
+                           : uniform ? "--hsiz " + number(a.hsiz) : "--hmax " + number(a.opt.hmax);
+  // a metric file with --hmin/--hmax: the sizes are clipped to them, as MMG does
+  if (!path->empty() && (a.opt.hmin > 0 || std::isfinite(a.opt.hmax)))
+    *source += ", sizes clipped to [" + number(a.opt.hmin) + ", " + number(a.opt.hmax) + "]";
   return m;
 }
 

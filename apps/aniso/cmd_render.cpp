@@ -1,5 +1,7 @@
-// aniso render: a picture of a planar mesh coloured by quality in the metric.
+// aniso render: a picture of a planar mesh coloured by quality in the metric, or by a field.
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <vector>
 
 #include "adapt/adapt_to_metric.hpp"
@@ -11,7 +13,7 @@ namespace aniso::cli {
 
 namespace {
 struct RenderArgs {
-  std::string input, metric, output;
+  std::string input, metric, output, field;
   std::vector<double> window;
   int width = 1000;
   int verbose = 1;
@@ -34,8 +36,25 @@ int run_render(const RenderArgs& a) {
   const Mesh mesh = load_mesh(a.input, log);
   if (mesh.dim != 2) throw InputError(a.input, 0, "render draws planar meshes only");
   std::vector<double> quality;
-  const bool have_metric = !a.metric.empty() || !default_metric_path(a.input).empty();
-  if (have_metric) {
+  const bool have_metric = a.field.empty() && (!a.metric.empty() || !default_metric_path(a.input).empty());
+  if (!a.field.empty()) {
+    if (!a.metric.empty()) throw InputError("--field", 0, "give --field or --metric, not both");
+    // a scalar P1 field (u of aniso solve): each triangle coloured by the mean of its vertices,
+    // the bar from the field's smallest to its largest value
+    std::vector<std::string> warnings;
+    const std::vector<VertexField> fields = read_fields(a.field, mesh, &warnings);
+    for (const auto& w : warnings) log.warn(a.field + ": " + w);
+    if (fields.empty() || fields[0].kind != VertexField::kScalar)
+      throw InputError(a.field, 0, "holds no scalar field (render --field draws one value per vertex)");
+    const std::vector<double>& u = fields[0].values;
+    quality.resize(mesh.n_triangles());
+    for (Index t = 0; t < mesh.n_triangles(); ++t)
+      quality[t] = (u[mesh.triangles[3 * t]] + u[mesh.triangles[3 * t + 1]] + u[mesh.triangles[3 * t + 2]]) / 3;
+    const auto [lo, hi] = std::minmax_element(u.begin(), u.end());
+    o.value_min = *lo;
+    o.value_max = *hi > *lo ? *hi : *lo + 1;
+    o.legend_label = std::filesystem::path(a.field).filename().string();
+  } else if (have_metric) {
     try {
       quality = cell_qualities(mesh, load_metric(mesh, a.input, a.metric, 0, log, nullptr));
     } catch (const InputError& e) {
@@ -62,6 +81,7 @@ Command add_render(CLI::App& root) {
   CLI::App* app = root.add_subcommand("render", "draw a planar mesh as SVG or PNG, coloured by quality");
   app->add_option("input", args->input, "mesh")->required();
   app->add_option("--metric", args->metric, "metric for the colours (default: IN.solb / IN.sol if present)");
+  app->add_option("--field", args->field, "colour by this scalar field instead (.sol, e.g. u.sol of aniso solve)");
   app->add_option("-o,--output", args->output, "picture (.svg or .png)")->required();
   app->add_option("--window", args->window, "X0 Y0 X1 Y1: draw only this rectangle of the plane (a zoom)")
       ->expected(4);

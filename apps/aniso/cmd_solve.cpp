@@ -74,7 +74,9 @@ int run_solve(const SolveArgs& a) {
   const nlohmann::json report = report_json(pf, r);
   OutputBatch batch;
   write_mesh(batch.add(stem + ".mesh"), r.mesh);
-  write_medit_sol(batch.add(stem + ".sol"), 2, {u});
+  // u as u.sol, not solution.sol: beside solution.mesh that name would be read as its metric
+  // (MMG's rule, which adapt, stats and render follow), and a solution is not a size
+  write_medit_sol(batch.add((std::filesystem::path(a.outdir) / "u.sol").string()), 2, {u});
   write_vtu(batch.add(stem + ".vtu"), r.mesh, {{"u", 1, r.u}}, {});
   if (r.failed_mesh.n_triangles() > 0)  // for inspection: the mesh the solver could not use
     write_mesh(batch.add((std::filesystem::path(a.outdir) / "failed.mesh").string()), r.failed_mesh);

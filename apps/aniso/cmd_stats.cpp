@@ -2,6 +2,7 @@
 // the benchmark protocol also reports: the area or volume covered, and the metric's complexity
 // C = ∫√det M with the element count a unit mesh of it has (elements / that = the protocol's
 // "elements over target").
+#include <cmath>
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
@@ -9,6 +10,7 @@
 #include "adapt/adapt_to_metric.hpp"
 #include "cli.hpp"
 #include "core/error.hpp"
+#include "io/mesh_io.hpp"
 #include "mesh/measure.hpp"
 #include "metric/complexity.hpp"
 #include "report.hpp"
@@ -27,7 +29,12 @@ int run_stats(const StatsArgs& a) {
   Log log;
   log.verbosity = a.verbose;
   const Mesh mesh = load_mesh(a.input, log);
-  const std::vector<double> metric = load_metric(mesh, a.input, a.metric, a.h, log, nullptr);
+  // Without any metric (no file, no --hmax) the figures are Euclidean: lengths as they are,
+  // quality in the identity metric.
+  const bool euclidean = a.metric.empty() && !std::isfinite(a.h) && default_metric_path(a.input).empty();
+  std::string used;
+  const std::vector<double> metric = load_metric(mesh, a.input, a.metric, euclidean ? 1.0 : a.h, log, &used);
+  const std::string source = euclidean ? "none (Euclidean lengths and quality)" : used.empty() ? "--hmax " + std::to_string(a.h) : used;
   const bool volume = mesh.dim == 3 && mesh.n_tetrahedra() > 0;
   if (!volume && mesh.dim != 2)
     throw InputError(a.input, 0, "stats need a planar triangle mesh or a tetrahedral mesh");
@@ -44,9 +51,10 @@ int run_stats(const StatsArgs& a) {
     j["complexity"] = complexity;
     j["expected_elements"] = expected;
     j["elements_over_expected"] = s.elements / expected;
+    j["metric"] = euclidean ? "euclidean" : source;
     std::printf("%s\n", j.dump().c_str());
   } else {
-    std::printf("%s", s.text(a.input).c_str());
+    std::printf("metric  %s\n%s", source.c_str(), s.text(a.input).c_str());
     std::printf("  %-12s %.12g\n", volume ? "volume" : "area", measure);
     std::printf("  complexity   %.6g: a unit mesh has about %.0f elements (this one %.3f x that)\n", complexity,
                 expected, s.elements / expected);

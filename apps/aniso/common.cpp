@@ -41,7 +41,9 @@ std::vector<double> load_metric(const Mesh& mesh, const std::string& mesh_path, 
       for (Index v = 0; v < mesh.n_vertices(); ++v) {
         const double h = f.values[v];
         if (!(h > 0) || !std::isfinite(h))
-          throw InputError(path, 0, "vertex " + std::to_string(v + 1) + ": size " + std::to_string(h) + " is not positive");
+          throw InputError(path, 0, "vertex " + std::to_string(v + 1) + ": value " + std::to_string(h) +
+                                        " is not a size (a scalar .sol is read as sizes, as MMG does: is it a solution "
+                                        "field? give the metric with --metric, or --hmax)");
         for (int i = 0; i < d; ++i) m[stride * v + (i * (i + 3)) / 2] = 1.0 / (h * h);
       }
       return m;

@@ -11,7 +11,7 @@ source "$(dirname "$0")/lib/common.sh"
 BL=$SRC/examples/boundary_layers.json
 if "$ANISO" solve "$BL" --method metric --target 4400 --cycles 8 -o "$W/bl" --json -v -1 >"$W/bl.json" 2>"$W/bl.err"; then
   exact=$($PY -c "import json, sys; print(json.load(open(sys.argv[1]))['exact'])" "$BL")
-  "$ANISO" compare "$W/bl/solution.mesh" "$W/bl/solution.sol" --exact "$exact" --json -v -1 >"$W/cmp.json" \
+  "$ANISO" compare "$W/bl/solution.mesh" "$W/bl/u.sol" --exact "$exact" --json -v -1 >"$W/cmp.json" \
     || fail "aniso compare on the boundary-layer solution: exit $?"
   $PY - "$W/bl.json" "$W/cmp.json" <<'PYEOF' || fails=$((fails + 1))
 import json, sys

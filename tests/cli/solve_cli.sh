@@ -8,11 +8,16 @@ r = json.load(open(sys.argv[1]))
 assert abs(r["elements"] / 1500 - 1) < 0.15, r["elements"]
 assert r["e_tot"] < 0.1 * r["cycles"][0]["e_tot"], (r["e_tot"], r["cycles"][0]["e_tot"])
 PY
-for f in solution.mesh solution.sol solution.vtu report.json; do [ -s "$W/bl/$f" ] || fail "missing $f"; done
-grep -q "SolAtVertices" "$W/bl/solution.sol" && pass "u written as a .sol" || fail "solution.sol content"
+for f in solution.mesh u.sol solution.vtu report.json; do [ -s "$W/bl/$f" ] || fail "missing $f"; done
+grep -q "SolAtVertices" "$W/bl/u.sol" && pass "u written as a .sol" || fail "u.sol content"
+[ ! -e "$W/bl/solution.sol" ] && pass "no solution.sol beside solution.mesh (it would be read as a metric)" || fail "solution.sol written"
 # solution.sol beside solution.mesh is u, not a metric: render draws the mesh uncoloured
 expect_rc 0 "render the solution mesh" "$ANISO" render "$W/bl/solution.mesh" -o "$W/bl.svg" -v 0
 grep -q "linearGradient" "$W/bl.svg" && fail "render coloured the mesh by u taken as a metric" || pass "rendered uncoloured"
+expect_rc 0 "render --field u.sol" "$ANISO" render "$W/bl/solution.mesh" --field "$W/bl/u.sol" -o "$W/u.svg" -v 0
+grep -q "u.sol" "$W/u.svg" && pass "coloured by u, the bar named after it" || fail "render --field: no legend"
+expect_rc 0 "adapt solution.mesh with -hmax: no metric picked up beside it" "$ANISO" adapt "$W/bl/solution.mesh" -hmax 0.1 -o "$W/re.mesh"
+grep -q "^metric  --hmax 0.1" "$W/out" && pass "the summary says the metric is --hmax" || fail "metric line: $(head -1 "$W/out")"
 expect_rc 0 "convection-diffusion, 2 cycles to 1000" "$ANISO" solve "$SRC/examples/convection_diffusion.json" -o "$W/cd" --cycles 2 --target 1000 -v 0
 
 # HDE in the loop. The convection-diffusion data jump at the corner (0, 1): the recovered
