@@ -7,11 +7,12 @@
 #             Expressions are compiled by src/expr (exact derivatives), so muparser is not needed.
 #   tests:    GoogleTest/GoogleMock; bc (the scripts' informational timings); python3-numpy for
 #             the benchmark protocol's own checker ../shared/tools/meshcheck.py, which the CLI
-#             and acceptance scripts use for cross-checks when ../shared is beside the clone
+#             and acceptance scripts use for cross-checks when ../shared is beside the clone;
+#             python3-meshio (an independent reader of the .msh and .vtu files Aniso writes)
 #   bench:    Google Benchmark (kernels); freefem++ (BAMG side by side) is installed by bench/ itself
 set -eu
 pkgs="cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev libeigen3-dev libcli11-dev \
-nlohmann-json3-dev zlib1g-dev python3-numpy bc"
+nlohmann-json3-dev zlib1g-dev python3-numpy python3-meshio bc"
 missing=""
 for p in $pkgs; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

@@ -1,5 +1,7 @@
 // aniso adapt: metric-driven adaptation of a planar or tetrahedral mesh (MMG-compatible command line).
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <limits>
 
@@ -7,6 +9,7 @@
 
 #include "adapt/adapt_to_metric.hpp"
 #include "cli.hpp"
+#include "io/gmsh.hpp"
 #include "io/mesh_io.hpp"
 #include "io/svg.hpp"
 #include "io/vtu.hpp"
@@ -34,11 +37,21 @@ struct AdaptArgs {
   bool hgrad_given = false;  // --hgrad on the command line (else each path has its default)
 };
 
+std::string io_detail_extension(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  std::string lower;
+  for (char c : ext) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return lower;
+}
+
 /// Writes the mesh, its metric (.sol beside it) and the optional pictures, all or nothing.
 void write_adapt_outputs(const AdaptArgs& a, const Mesh& mesh, const std::vector<double>& metric) {
   const int dim = mesh.dim;
   OutputBatch batch;
-  write_mesh(batch.add(a.output), mesh);
+  if (io_detail_extension(a.output) == ".msh")  // the metric goes inside, as $NodeData "metric"
+    write_gmsh(batch.add(a.output), mesh, {metric_field(metric, dim)}, 41, {"metric"});
+  else
+    write_mesh(batch.add(a.output), mesh);
   const std::string sol = sibling_sol_path(a.output);
   if (!sol.empty()) write_medit_sol(batch.add(sol), dim, {metric_field(metric, dim)});
   if (!a.vtu.empty()) write_vtu(batch.add(a.vtu), mesh, {tensor_array("metric", metric, dim)},
@@ -147,7 +160,8 @@ std::vector<double> run_metric(const AdaptArgs& a, const Mesh& in, std::string* 
   const bool uniform = a.hsiz > 0;
   std::vector<double> m = load_metric(in, a.input, uniform ? std::string() : a.metric,
                                       uniform ? a.hsiz : a.opt.hmax, a.opt.log, path, uniform);
-  *source = !path->empty() ? *path + (a.metric.empty() ? " (found beside the mesh)" : "")
+  const bool beside = a.metric.empty() && path->find("($NodeData)") == std::string::npos;
+  *source = !path->empty() ? *path + (beside ? " (found beside the mesh)" : "")
                            : uniform ? "--hsiz " + number(a.hsiz) : "--hmax " + number(a.opt.hmax);
   // a metric file with --hmin/--hmax: the sizes are clipped to them, as MMG does
   if (!path->empty() && (a.opt.hmin > 0 || std::isfinite(a.opt.hmax)))

@@ -31,9 +31,9 @@ int run_stats(const StatsArgs& a) {
   const Mesh mesh = load_mesh(a.input, log);
   // Without any metric (no file, no --hmax) the figures are Euclidean: lengths as they are,
   // quality in the identity metric.
-  const bool euclidean = a.metric.empty() && !std::isfinite(a.h) && default_metric_path(a.input).empty();
   std::string used;
-  const std::vector<double> metric = load_metric(mesh, a.input, a.metric, euclidean ? 1.0 : a.h, log, &used);
+  const std::vector<double> metric = load_metric(mesh, a.input, a.metric, std::isfinite(a.h) ? a.h : 1.0, log, &used);
+  const bool euclidean = used.empty() && !std::isfinite(a.h);
   const std::string source = euclidean ? "none (Euclidean lengths and quality)" : used.empty() ? "--hmax " + std::to_string(a.h) : used;
   const bool volume = mesh.dim == 3 && mesh.n_tetrahedra() > 0;
   if (!volume && mesh.dim != 2)

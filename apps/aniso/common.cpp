@@ -20,6 +20,15 @@ std::vector<double> load_metric(const Mesh& mesh, const std::string& mesh_path, 
   const int d = mesh.dim;
   const size_t stride = static_cast<size_t>(d * (d + 1) / 2);
   std::string path = no_file ? std::string() : metric_path.empty() ? default_metric_path(mesh_path) : metric_path;
+  // a .msh may carry its metric inside ($NodeData with 9 components, as adapt -o x.msh writes it)
+  if (path.empty() && !no_file && metric_path.empty() && std::filesystem::path(mesh_path).extension() == ".msh") {
+    std::vector<std::string> ignored;
+    for (const VertexField& f : read_fields(mesh_path, mesh, &ignored))
+      if (f.kind == VertexField::kTensor) {
+        if (used_path) *used_path = mesh_path + " ($NodeData)";
+        return f.values;
+      }
+  }
   if (path.empty()) {
     if (!std::isfinite(fallback_h) || !(fallback_h > 0))
       throw InputError(mesh_path, 0, "no metric: give --metric FILE (or IN.sol beside the mesh), or --hmax H");

@@ -253,6 +253,7 @@ AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric
 
   sw.restart();
   res.mesh = std::move(run.mesh);
+  res.mesh.ref_names = mesh.ref_names;  // the refs are kept, so are their names
   res.before = run.before;
   res.after = run.after;
   res.engine = run.engine;

@@ -23,6 +23,10 @@
 
 namespace aniso {
 
+/// The physical group write_gmsh puts the elements of ref 0 in (readers such as meshio need a
+/// physical tag on every element block once there is one); read back as ref 0.
+inline constexpr const char* kUnreferencedGroup = "aniso:ref0";
+
 struct GmshFile {
   Mesh mesh;
   std::vector<VertexField> fields;       ///< one per $NodeData block, in file order
@@ -32,9 +36,10 @@ struct GmshFile {
 GmshFile read_gmsh(const std::string& path, std::vector<std::string>* warnings = nullptr);
 
 /// Writes ASCII MSH `version` 41 (4.1) or 22 (2.2, the version MMG reads), whole (temporary file
-/// + rename). One elementary entity per (dimension, ref), with physical tag = ref when ref != 0;
-/// corners as point elements; a $PhysicalNames section (possibly empty) so that a reader knows
-/// the refs are physical tags. Vertex refs other than corners' are not representable and are
+/// + rename). One elementary entity per (dimension, ref), with physical tag = ref, named by
+/// mesh.ref_names (else "ref<N>"); the elements of ref 0 in a group of their own named
+/// kUnreferencedGroup (a free tag); corners as point elements. Physical names are read back
+/// into mesh.ref_names. Vertex refs other than corners' are not representable and are
 /// dropped. Fields: scalar -> 1 component, vector -> 3 (z = 0 in 2D), tensor -> 9 (full
 /// symmetric 3x3, zero-padded in 2D); `field_names` may be shorter than `fields`
 /// (default names "field<i>").

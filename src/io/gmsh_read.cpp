@@ -170,6 +170,7 @@ class GmshReader {
   RawKind kinds_[4];
   std::map<int, std::uint64_t> skipped_;  ///< element type -> count
   std::map<std::pair<int, int>, int> entity_physical_;  ///< (dim, tag) -> first physical tag
+  std::map<std::pair<int, int>, std::string> names_;   ///< (dim, physical tag) -> name
   bool any_physical_ = false;
   std::vector<RawField> fields_;
 };
@@ -201,14 +202,16 @@ void GmshReader::section_format() {
 }
 
 void GmshReader::section_physical_names() {
-  // Always ASCII. Only the presence matters: it says the refs are physical tags.
+  // Always ASCII. Its presence says the refs are physical tags; the names are kept.
   any_physical_ = true;
   const long long n = r_.integer("number of physical names");
   if (n < 0 || n > static_cast<long long>(r_.remaining())) r_.fail("bad number of physical names");
   for (long long i = 0; i < n; ++i) {
-    r_.integer("physical dimension");
-    r_.integer("physical tag");
-    r_.word();
+    const int dim = static_cast<int>(r_.integer("physical dimension"));
+    const int tag = static_cast<int>(r_.integer("physical tag"));
+    std::string name(r_.word());
+    if (name.size() >= 2 && name.front() == '"' && name.back() == '"') name = name.substr(1, name.size() - 2);
+    names_[{dim, tag}] = name;
   }
 }
 
@@ -501,10 +504,17 @@ GmshFile GmshReader::read() {
 
 int GmshReader::ref_of(int kind, std::size_t e) const {
   const RawKind& k = kinds_[kind];
-  if (major_ == 2) return any_physical_ ? k.physical[e] : k.entity[e];
-  const auto it = entity_physical_.find({kind, k.entity[e]});
-  if (it != entity_physical_.end()) return it->second;
-  return any_physical_ ? 0 : k.entity[e];
+  int ref;
+  if (major_ == 2) {
+    ref = any_physical_ ? k.physical[e] : k.entity[e];
+  } else {
+    const auto it = entity_physical_.find({kind, k.entity[e]});
+    ref = it != entity_physical_.end() ? it->second : any_physical_ ? 0 : k.entity[e];
+  }
+  // the group write_gmsh gives the elements of ref 0 (every block needs a physical tag for
+  // meshio): ref 0 again
+  const auto n = names_.find({kind, ref});
+  return n != names_.end() && n->second == kUnreferencedGroup ? 0 : ref;
 }
 
 void convert_field(const RawField& f, int dim, Index nv, const std::string& path,
@@ -575,6 +585,8 @@ GmshFile GmshReader::assemble() {
     tags[kind]->assign(refs[kind]->size(), 0);
   }
   io_detail::tag_boundary_vertices(m);
+  for (const auto& [key, name] : names_)
+    if (name != kUnreferencedGroup) m.ref_names[key] = name;
   for (const auto& [type, count] : skipped_)
     warn(warnings_, r_.path() + ": " + std::to_string(count) + " elements of type " +
                         std::to_string(type) + " skipped");

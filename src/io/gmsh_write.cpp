@@ -1,8 +1,9 @@
 // Gmsh MSH writer, ASCII 4.1 or 2.2.
 //
 // Entities are made from the refs: one elementary entity per (dimension, ref) for lines,
-// triangles and tetrahedra, one point entity per corner. Their physical tag is the ref (none for
-// ref 0), so that read_gmsh(write_gmsh(m)) gives the same refs back.
+// triangles and tetrahedra, one point entity per corner. Their physical tag is the ref (ref 0:
+// a free tag in a group named kUnreferencedGroup, since meshio needs a physical tag on every
+// block once one has it), so that read_gmsh(write_gmsh(m)) gives the same refs back.
 #include <algorithm>
 #include <map>
 
@@ -58,8 +59,13 @@ class GmshWriter {
   void elements22();
   void node_data(const VertexField& f, const std::string& name);
 
+  /// The physical tag of `ref` for entities of dimension `kind`: ref itself, and for ref 0 a
+  /// free tag (unreferenced_).
+  int physical(int kind, int ref) const { return ref != 0 ? ref : unreferenced_[kind]; }
+
   const Mesh& m_;
   OutputFile& out_;
+  int unreferenced_[4] = {1, 1, 1, 1};
   KindView kinds_[4];
   std::vector<Entity> entities_[4];  ///< entity tag = position + 1
   std::vector<int> entity_of_[4];    ///< element -> entity position
@@ -102,6 +108,11 @@ void GmshWriter::build() {
       }
     }
   }
+  for (int kind = 0; kind < 4; ++kind) {
+    int top = 0;
+    for (int r : kinds_[kind].refs) top = std::max(top, r);
+    unreferenced_[kind] = top + 1;
+  }
   bool any = false;
   for (const auto& e : entities_) any = any || !e.empty();
   if (!any) {
@@ -115,8 +126,7 @@ void GmshWriter::build() {
 void GmshWriter::physical_names() {
   std::vector<std::pair<int, int>> names;  // (dim, physical)
   for (int kind = 0; kind < 4; ++kind)
-    for (const Entity& e : entities_[kind])
-      if (e.ref != 0) names.emplace_back(kind, e.ref);
+    for (const Entity& e : entities_[kind]) names.emplace_back(kind, physical(kind, e.ref));
   std::sort(names.begin(), names.end());
   names.erase(std::unique(names.begin(), names.end()), names.end());
   out_.put("$PhysicalNames\n");
@@ -126,8 +136,18 @@ void GmshWriter::physical_names() {
     out_.put_int(dim);
     out_.put(' ');
     out_.put_int(phys);
-    out_.put(" \"ref");
-    out_.put_int(phys);
+    out_.put(" \"");
+    if (phys == unreferenced_[dim]) {
+      out_.put(kUnreferencedGroup);
+    } else {
+      const auto it = m_.ref_names.find({dim, phys});
+      if (it != m_.ref_names.end()) {
+        out_.put(it->second);
+      } else {
+        out_.put("ref");
+        out_.put_int(phys);
+      }
+    }
     out_.put("\"\n");
   }
   out_.put("$EndPhysicalNames\n");
@@ -153,8 +173,8 @@ void GmshWriter::entities41() {
           out_.put(' ');
           out_.put_real(e.hi[k]);
         }
-      out_.put(e.ref != 0 ? " 1 " : " 0");
-      if (e.ref != 0) out_.put_int(e.ref);
+      out_.put(" 1 ");
+      out_.put_int(physical(kind, e.ref));
       out_.put(kind > 0 ? " 0\n" : "\n");  // no bounding entities
     }
   out_.put("$EndEntities\n");
@@ -254,7 +274,7 @@ void GmshWriter::elements22() {
       out_.put(' ');
       out_.put_int(kGmshType[kind]);
       out_.put(" 2 ");
-      out_.put_int(kv.refs[e]);
+      out_.put_int(physical(kind, kv.refs[e]));
       out_.put(' ');
       out_.put_int(entity_of_[kind][e] + 1);
       for (int j = 0; j < kNodesOf[kind]; ++j) {

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "io/freefem.hpp"
 #include "io/gmsh.hpp"
 #include "io/medit.hpp"
 #include "io/output.hpp"
@@ -22,7 +23,7 @@ namespace fs = std::filesystem;
 Mesh read_mesh(const std::string& path, std::vector<std::string>* warnings) {
   const std::string ext = io_detail::extension_of(path);
   if (ext == ".mesh" || ext == ".meshb") return read_medit_mesh(path, warnings);
-  if (ext == ".msh") return read_gmsh(path, warnings).mesh;
+  if (ext == ".msh") return is_freefem_msh(path) ? read_freefem_msh(path) : read_gmsh(path, warnings).mesh;
   throw InputError(path, 0,
                    "unknown mesh file extension '" + ext + "' (expected .mesh, .meshb or .msh)");
 }
@@ -32,6 +33,7 @@ std::vector<VertexField> read_fields(const std::string& path, const Mesh& mesh,
   const std::string ext = io_detail::extension_of(path);
   if (ext == ".sol" || ext == ".solb") return read_medit_sol(path, mesh.dim, mesh.n_vertices(), warnings);
   if (ext == ".msh") {
+    if (is_freefem_msh(path)) return {};  // FreeFEM's format holds no fields
     GmshFile g = read_gmsh(path, warnings);
     if (g.mesh.n_vertices() != mesh.n_vertices())
       throw InputError(path, 0, "has " + std::to_string(g.mesh.n_vertices()) +

@@ -14,6 +14,9 @@
 /// listed in the facet arrays. Adjacency is derived data (adjacency.hpp), never stored here.
 #include <cstddef>
 #include <cstdint>
+#include <map>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "core/types.hpp"
@@ -52,6 +55,10 @@ struct Mesh {
   std::vector<Index> tetrahedra;  ///< n_tetrahedra * 4
   std::vector<int> tetrahedron_ref;
   std::vector<std::uint8_t> tetrahedron_tags;
+
+  /// Names of refs, by (dimension of the entity: 0 corners, 1 edges, 2 triangles, 3 tetrahedra,
+  /// ref): Gmsh's physical names, kept through adaptation and written back.
+  std::map<std::pair<int, int>, std::string> ref_names;
 
   Index n_vertices() const { return static_cast<Index>(vertex_ref.size()); }
   Index n_edges() const { return static_cast<Index>(edge_ref.size()); }

@@ -364,6 +364,7 @@ HdeResult adapt_hde(const Mesh& start, const LiftSource2& source, const HdeOptio
   }
   res.scales = sc;
   res.mesh = std::move(mesh);
+  res.mesh.ref_names = start.ref_names;
   double amax = 0, asum = 0;
   for (Index t = 0; t < res.mesh.n_triangles(); ++t) {
     const double an = triangle_anisotropy(res.mesh.point(res.mesh.triangles[3 * t]),

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <sstream>
 
 #include "core/vec.hpp"
 #include "fixtures.hpp"
@@ -115,6 +116,50 @@ TEST_P(GmshRoundTrip, FieldsInBothDimensions) {
       EXPECT_EQ(g.fields[i].values, fields[i].values) << "field " << i << " dim " << m.dim;
     }
   }
+}
+
+TEST_P(GmshRoundTrip, PhysicalNamesComeBack) {
+  const std::string dir = testing::temp_dir("gmsh-names");
+  Mesh m = planar_with_refs();
+  m.ref_names[{2, 7}] = "fluid region";  // a space inside: quoted
+  for (int& r : m.edge_ref) r = r == 1 ? 0 : r;  // some edges of ref 0
+  m.ref_names[{1, 2}] = "outer";
+  write_gmsh(dir + "/n.msh", m, {}, GetParam());
+  const GmshFile g = read_gmsh(dir + "/n.msh");
+  expect_same_gmsh_content(m, g.mesh);  // ref 0 stays 0 although it has a group of its own
+  EXPECT_EQ(g.mesh.ref_names.at({2, 7}), "fluid region");
+  EXPECT_EQ(g.mesh.ref_names.at({1, 2}), "outer");
+  EXPECT_EQ(g.mesh.ref_names.at({1, 3}), "ref3");  // unnamed: written as ref<N>
+  for (const auto& [key, name] : g.mesh.ref_names) EXPECT_NE(name, kUnreferencedGroup);
+}
+
+TEST(Gmsh, EveryEntityHasAPhysicalTag) {
+  // meshio refuses a file where only some element blocks have a physical tag ("Incompatible
+  // cell data 'gmsh:physical'"): ref 0 elements and corners get one too
+  const std::string dir = testing::temp_dir("gmsh-phys");
+  write_gmsh(dir + "/p.msh", planar_with_refs(), {}, 41);
+  const std::string text = read_text(dir + "/p.msh");
+  const size_t a = text.find("$Entities\n"), b = text.find("$EndEntities");
+  std::istringstream in(text.substr(a + 10, b - a - 10));
+  int n[4];
+  in >> n[0] >> n[1] >> n[2] >> n[3];
+  for (int d = 0; d < 4; ++d)
+    for (int e = 0; e < n[d]; ++e) {
+      double x;
+      int tag, nphys;
+      in >> tag;
+      for (int k = 0; k < (d == 0 ? 3 : 6); ++k) in >> x;
+      in >> nphys;
+      EXPECT_EQ(nphys, 1) << "dimension " << d << " entity " << tag;
+      int phys;
+      in >> phys;
+      EXPECT_GT(phys, 0);
+      if (d > 0) {
+        int nbound;
+        in >> nbound;
+        for (int k = 0; k < nbound; ++k) in >> x;
+      }
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Versions, GmshRoundTrip, ::testing::Values(41, 22));

@@ -141,5 +141,49 @@ TEST(OutputFile, UnwritableDestinationIsAnInputErrorAndLeavesNoTemporary) {
   EXPECT_TRUE(files_in(dir).empty());
 }
 
+TEST(OutputBatch, ErrorsNameTheUsersFileNotTheTemporary) {
+  const std::string dir = testing::temp_dir("batch-name");
+  OutputBatch batch;
+  const std::string tmp = batch.add(dir + "/out.mesh");
+  fs::create_directory(tmp);  // the temporary cannot be created as a file now
+  const std::string msg = input_error_of([&] { write_mesh(tmp, testing::two_triangles()); });
+  EXPECT_TRUE(has(msg, dir + "/out.mesh")) << msg;
+  EXPECT_FALSE(has(msg, ".tmp-")) << msg;
+  fs::remove(tmp);
+}
+
+TEST(OutputPath, CheckedBeforeTheWork) {
+  const std::string dir = testing::temp_dir("outpath");
+  EXPECT_NO_THROW(check_output_path(dir + "/a.mesh", {".mesh", ".msh"}));
+  EXPECT_TRUE(has(input_error_of([&] { check_output_path(dir + "/no/a.mesh"); }), "does not exist"));
+  EXPECT_TRUE(has(input_error_of([&] { check_output_path(dir + "/a.stl", {".mesh"}); }), "unknown extension '.stl'"));
+  EXPECT_TRUE(has(input_error_of([&] { check_output_path(dir + "/result", {".mesh"}); }), "no file extension"));
+  EXPECT_TRUE(has(input_error_of([&] { check_output_path(dir, {}); }), "is a directory"));
+}
+
+TEST(FreeFemMsh, ReadsSavemeshOutputAndTellsItFromGmsh) {
+  const std::string dir = testing::temp_dir("freefem");
+  // FreeFEM's savemesh: "nv nt nbe", vertices with labels, triangles, boundary edges
+  write_text(dir + "/sq.msh",
+             "4 2 4\n0 0 1\n1 0 2\n1 1 2\n0 1 1\n1 2 3 0\n1 3 4 0\n1 2 1\n2 3 2\n3 4 3\n4 1 4\n");
+  const Mesh m = read_mesh(dir + "/sq.msh");
+  EXPECT_EQ(m.dim, 2);
+  EXPECT_EQ(m.n_vertices(), 4);
+  EXPECT_EQ(m.triangles, (std::vector<Index>{0, 1, 2, 0, 2, 3}));
+  EXPECT_EQ(m.edge_ref, (std::vector<int>{1, 2, 3, 4}));
+  EXPECT_EQ(m.vertex_ref[1], 2);
+  EXPECT_TRUE(read_fields(dir + "/sq.msh", m).empty());
+  // a Gmsh file of the same name is still Gmsh
+  write_gmsh(dir + "/g.msh", m);
+  EXPECT_EQ(read_mesh(dir + "/g.msh").triangles, m.triangles);
+  // broken files name the file and the line
+  write_text(dir + "/bad.msh", "4 2 4\n0 0 1\n1 0 2\n1 1 2\n0 1 1\n1 2 9 0\n1 3 4 0\n1 2 1\n2 3 2\n3 4 3\n4 1 4\n");
+  const std::string msg = input_error_of([&] { read_mesh(dir + "/bad.msh"); });
+  EXPECT_TRUE(has(msg, "bad.msh:6")) << msg;
+  EXPECT_TRUE(has(msg, "9 is not a vertex")) << msg;
+  write_text(dir + "/short.msh", "400 200 4\n0 0 1\n");
+  EXPECT_TRUE(has(input_error_of([&] { read_mesh(dir + "/short.msh"); }), "bad header"));
+}
+
 }  // namespace
 }  // namespace aniso
