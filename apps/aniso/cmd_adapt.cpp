@@ -94,7 +94,8 @@ int run_adapt_function(AdaptArgs& a) {
   for (const std::string& out : {a.output, sibling_sol_path(a.output), a.vtu, a.svg})
     if (!out.empty()) check_output_is_not_input(out, a.input);
   if (in.dim != 2 || in.n_tetrahedra() > 0) throw InputError(a.input, 0, "aniso adapt --function adapts planar triangle meshes");
-  if (!a.json && a.verbose >= 0) fo.on_cycle = [](const CycleStats& s) { std::printf("%s\n", cycle_line(s).c_str()); };
+  // progress on stderr, as every command's (stdout holds the result: the summary or the JSON)
+  if (!a.json && a.verbose >= 1) fo.on_cycle = [](const CycleStats& s) { std::fprintf(stderr, "%s\n", cycle_line(s).c_str()); };
   FunctionAdaptResult r = adapt_to_function(in, f, fo);
   write_adapt_outputs(a, r.mesh, r.metric);
   if (a.json) {
@@ -113,7 +114,7 @@ int run_adapt_function(AdaptArgs& a) {
     j["targets_met"] = r.unmet.empty();
     if (!r.unmet.empty()) j["unmet"] = r.unmet;
     std::printf("%s\n", j.dump().c_str());
-  } else if (a.verbose >= 0) {
+  } else if (a.verbose >= 1) {
     std::printf("%s  time         %.3fs\n", r.last.after.text("output " + a.output).c_str(), total.seconds());
   }
   if (!r.unmet.empty()) {
@@ -217,7 +218,7 @@ int run_adapt(AdaptArgs& a) {
     j["metric"] = {{"source", metric_source}, {"expected_elements", res.expected_elements}};
     if (res.boundary_deviation >= 0) j["boundary_deviation"] = res.boundary_deviation;
     std::printf("%s\n", j.dump().c_str());
-  } else if (a.verbose >= 0) {
+  } else if (a.verbose >= 1) {
     std::printf("metric  %s: about %.0f elements expected (%.3g MB)\n%s", metric_source.c_str(), res.expected_elements,
                 res.expected_elements * kBytesPerElement[in.dim] / 1e6,
                 adapt_report_text(adapt_run(res), times, total.seconds(), a.input, a.output).c_str());
@@ -260,7 +261,7 @@ Command add_adapt(CLI::App& root) {
   app->add_option("--svg", args->svg, "also write an .svg picture coloured by quality");
   app->add_flag("--json", args->json, "print the summary as one JSON object");
   app->add_flag("--check", args->check, "validate the mesh after every phase (slow)");
-  app->add_option("-v,--verbose", args->verbose, "verbosity: -1 quiet, 1 summary (default), 2 per pass");
+  app->add_option("-v,--verbose", args->verbose, "verbosity: -1 silent, 0 warnings and errors, 1 summary (default), 2 per pass");
   app->add_option("--function", args->function, "adapt to this expression of x, y (the a priori loop) instead of a metric");
   app->add_option("--cycles", args->cycles, "--function: cycles of (metric from f at the vertices; adapt), default 5");
   app->add_option("--hsiz", args->hsiz, "one isotropic size everywhere, instead of a metric (MMG's -hsiz)");

@@ -179,7 +179,7 @@ Command add_compare(CLI::App& root) {
   app->add_option("--subdivisions", a->opt.subdivisions, "sub-triangles per element side (default 4)")
       ->check(CLI::Range(1, 64));
   app->add_flag("--json", a->json, "print one JSON object");
-  app->add_option("-v,--verbose", a->verbose, "verbosity");
+  app->add_option("-v,--verbose", a->verbose, "verbosity: -1 only the result, 0 and up also warnings");
   return {app, [a] { return run_compare(*a); }};
 }
 

@@ -16,7 +16,7 @@ Command add_convert(CLI::App& root) {
   CLI::App* app = root.add_subcommand("convert", "convert a mesh between formats, by extension");
   app->add_option("input", args->input, "input mesh (.mesh, .meshb, .msh)")->required();
   app->add_option("output", args->output, "output (.mesh, .meshb, .msh, .vtu)")->required();
-  app->add_option("-v,--verbose", args->verbose, "verbosity");
+  app->add_option("-v,--verbose", args->verbose, "verbosity: -1 silent, 0 warnings and errors only, 1 summary (default), 2 detail");
   return {app, [args] {
             Log log;
             log.verbosity = args->verbose;

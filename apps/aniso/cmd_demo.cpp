@@ -83,7 +83,7 @@ Command add_demo(CLI::App& root) {
   CLI::App* app = root.add_subcommand("demo", "adapt a built-in example and write mesh, .vtu and .svg");
   app->add_option("-o,--output", args->outdir, "output directory (default demo-out)");
   app->add_option("--cycles", args->cycles, "adaptation cycles (default 4)")->check(CLI::Range(1, 20));
-  app->add_option("-v,--verbose", args->verbose, "verbosity");
+  app->add_option("-v,--verbose", args->verbose, "verbosity: -1 silent, 0 warnings and errors only, 1 summary (default), 2 detail");
   return {app, [args] { return run_demo(*args); }};
 }
 

@@ -75,7 +75,7 @@ Command add_error(CLI::App& root) {
   app->add_option("--subdivisions", a->opt.subdivisions, "L2/H1: sub-triangles per element side (default 2)")
       ->check(CLI::Range(1, 32));
   app->add_flag("--json", a->json, "print one JSON object");
-  app->add_option("-v,--verbose", a->verbose, "verbosity");
+  app->add_option("-v,--verbose", a->verbose, "verbosity: -1 only the result, 0 and up also warnings");
   return {app, [a] { return run_error(*a); }};
 }
 

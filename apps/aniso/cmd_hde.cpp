@@ -74,7 +74,7 @@ int run_hde(HdeArgs& a) {
     j["seconds_total"] = total.seconds();
     j["targets_met"] = r.unmet.empty();
     std::printf("%s\n", j.dump().c_str());
-  } else if (a.verbose >= 0) {
+  } else if (a.verbose >= 1) {
     std::printf("%s", r.after.text("output " + a.output + " (lengths and quality in R5, over L)").c_str());
     std::printf("  lift         s_f %.4g  s_g %.4g  L %.4g\n", r.scales.s_f, r.scales.s_g, r.scales.length);
     std::printf("  stretching   anisotropy max %.1f mean %.2f; longest edge / height max %.1f mean %.2f\n",
@@ -115,7 +115,7 @@ Command add_hde(CLI::App& root) {
   app->add_flag("--no-angle", args->no_angle, "no angle detection");
   app->add_flag("--json", args->json, "print one JSON object");
   app->add_flag("--check", args->check, "validate the mesh after every phase");
-  app->add_option("-v,--verbose", args->verbose, "verbosity");
+  app->add_option("-v,--verbose", args->verbose, "verbosity: -1 silent, 0 warnings and errors only, 1 summary (default), 2 detail");
   return {app, [args] { return run_hde(*args); }};
 }
 

@@ -287,7 +287,7 @@ int run_metric(MetricArgs& a) {
   OutputBatch batch;
   write_medit_sol(batch.add(a.output), d, {metric_field(m, d)});
   batch.commit();
-  if (a.verbose >= 0)
+  if (a.verbose >= 1)
     std::printf("aniso metric: %s: %ld vertices, complexity %.6g (about %.0f elements): %s\n", a.output.c_str(),
                 static_cast<long>(mesh.n_vertices()), metric_complexity(mesh, m),
                 expected_element_count(d, metric_complexity(mesh, m)), note.c_str());
@@ -332,7 +332,7 @@ Command add_metric(CLI::App& root) {
       ->expected(3, 6)
       ->allow_extra_args(false);
   add_hessian_options(app, a->h, true);
-  app->add_option("-v,--verbose", a->verbose, "verbosity: -1 quiet, 1 summary (default)");
+  app->add_option("-v,--verbose", a->verbose, "verbosity: -1 silent, 0 warnings and errors only, 1 summary (default), 2 detail");
   return {app, [a] { return run_metric(*a); }};
 }
 

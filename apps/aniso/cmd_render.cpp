@@ -86,7 +86,7 @@ Command add_render(CLI::App& root) {
   app->add_option("--window", args->window, "X0 Y0 X1 Y1: draw only this rectangle of the plane (a zoom)")
       ->expected(4);
   app->add_option("--width", args->width, "pixels across the picture (default 1000)");
-  app->add_option("-v,--verbose", args->verbose, "verbosity");
+  app->add_option("-v,--verbose", args->verbose, "verbosity: -1 silent, 0 warnings and errors only, 1 summary (default), 2 detail");
   return {app, [args] { return run_render(*args); }};
 }
 

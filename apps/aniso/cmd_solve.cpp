@@ -61,8 +61,7 @@ int run_solve(const SolveArgs& a) {
                 pf.loop.cycles);
   const SolveLoopResult r = solve_adapt_loop(pf, [&](const SolveCycle& c) {
     if (a.verbose >= 1 && !a.json) {
-      std::printf("%s\n", solve_cycle_line(c).c_str());
-      std::fflush(stdout);  // progress shows through a pipe too
+      std::fprintf(stderr, "%s\n", solve_cycle_line(c).c_str());  // progress on stderr
     }
   });
   std::filesystem::create_directories(a.outdir);
@@ -90,7 +89,7 @@ int run_solve(const SolveArgs& a) {
   batch.commit();
   if (a.json)
     std::printf("%s\n", report.dump().c_str());
-  else if (a.verbose >= 0) {
+  else if (a.verbose >= 1) {
     char err[48] = "no exact solution";  // e_tot is NaN then; "nan" reads as a failure
     if (std::isfinite(r.e_tot)) std::snprintf(err, sizeof err, "e_tot %.4g", r.e_tot);
     std::printf("final: %d elements, %s, sigma_max %.4g, %.2f s; wrote %s.mesh, .sol, .vtu and %s/report.json\n",
@@ -121,7 +120,7 @@ Command add_solve(CLI::App& root) {
   app->add_option("--method", args->method, "override the problem's method: metric or hde")
       ->check(CLI::IsMember({"metric", "hde"}));
   app->add_flag("--json", args->json, "print the report as one JSON object");
-  app->add_option("-v,--verbose", args->verbose, "verbosity");
+  app->add_option("-v,--verbose", args->verbose, "verbosity: -1 silent, 0 warnings and errors only, 1 summary (default), 2 detail");
   return {app, [args] { return run_solve(*args); }};
 }
 

@@ -70,7 +70,7 @@ Command add_stats(CLI::App& root) {
   app->add_option("--metric", args->metric, "metric at the vertices (default: IN.solb, then IN.sol)");
   app->add_option("--hmax", args->h, "measure against the isotropic size H when there is no metric");
   app->add_flag("--json", args->json, "print one JSON object");
-  app->add_option("-v,--verbose", args->verbose, "verbosity");
+  app->add_option("-v,--verbose", args->verbose, "verbosity: -1 only the result, 0 and up also warnings");
   return {app, [args] { return run_stats(*args); }};
 }
 

@@ -11,9 +11,9 @@ CIRCLE='tanh(50*(sqrt((x-0.5)^2+(y-0.5)^2)-0.25))'
   || { echo "aniso metric failed"; exit 1; }
 
 expect_rc 0 "adapt --function --target 3000 --cycles 4" "$ANISO" adapt "$W/s.mesh" --function "$CIRCLE" --target 3000 --cycles 4 -o "$W/a.mesh"
-[ "$(grep -c '^cycle [1-4]:' "$W/out")" -eq 4 ] && pass "four stats lines" || fail "stats lines: $(cat "$W/out")"
-grep '^cycle 4:' "$W/out" | grep -q "in band" && grep '^cycle 4:' "$W/out" | grep -q "error max" && pass "a line has elements, band, quality, error, time" \
-  || fail "cycle line content: $(grep '^cycle 4' "$W/out")"
+[ "$(grep -c '^cycle [1-4]:' "$W/err")" -eq 4 ] && pass "four stats lines (progress, on stderr)" || fail "stats lines: $(cat "$W/err")"
+grep '^cycle 4:' "$W/err" | grep -q "in band" && grep '^cycle 4:' "$W/err" | grep -q "error max" && pass "a line has elements, band, quality, error, time" \
+  || fail "cycle line content: $(grep '^cycle 4' "$W/err")"
 [ -s "$W/a.mesh" ] && [ -s "$W/a.sol" ] && pass "mesh and metric written" || fail "outputs missing"
 # aniso stats refuses an inverted, degenerate or non-manifold mesh (check_mesh, exact predicates)
 expect_rc 0 "stats of the result" "$ANISO" stats "$W/a.mesh" --metric "$W/a.sol" --json
