@@ -11,8 +11,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
 ANISO=${1:-$root/build/bin/aniso}
 export ANISO
-TOOLS=$(cd "$root/../shared/tools" && pwd)
-PY=/usr/bin/python3
+source "$here/lib.sh"
 command -v ffbamg >/dev/null || { echo "installing freefem++ (for ffbamg)"; apt-get install -y freefem++ >/dev/null; }
 W=$(mktemp -d); trap 'rm -rf "$W"' EXIT
 out=$W/table.md
@@ -22,7 +21,7 @@ field() { $PY -c "import json,sys; r=json.loads(sys.argv[1]); print($2)" "$1"; }
 {
   echo "Written by \`bench/adapt_2d.sh\` on $(date -u +%Y-%m-%d), $(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)), Release build, $(ffbamg 2>&1 | head -0; echo "BAMG = ffbamg of freefem++ $(dpkg-query -W -f='${Version}' freefem++)")."
   echo
-  echo "### Reference protocol: 20x20 start, 5 cycles (adapt; re-sample the analytic metric), gradation off"
+  echo "### Reference protocol: 20x20 start, 5 cycles (adapt; re-sample the analytic metric), gradation off; measured by $CHECKER"
   echo
   echo "| case | tool | elements | n/target | in band | q_min | q_mean | s per cycle |"
   echo "|---|---|---|---|---|---|---|---|"
@@ -31,7 +30,7 @@ field() { $PY -c "import json,sys; r=json.loads(sys.argv[1]); print($2)" "$1"; }
 for case_ in linear-2d rotated-2d; do
   for tool in aniso bamg; do
     if [ $tool = aniso ]; then cmd=("$ANISO"); else cmd=("$here/bamg_adapt.sh"); fi
-    json=$("$TOOLS/protocol.sh" "$case_" 20 5 "${cmd[@]}" --hgrad -1 2>"$W/log")
+    json=$(bench_protocol "$case_" 20 5 "${cmd[@]}" --hgrad -1 2>"$W/log")
     spc=$(grep -o 'cycle [0-9]*: [.0-9]* s' "$W/log" | awk '{s+=$3; n++} END {printf "%.3f", s/n}')
     echo "| $case_ | $tool | $(field "$json" "r['elements']") | $(field "$json" "'%.2f' % r['elements_over_target']") | $(field "$json" "'%.2f%%' % (100*r['len_in_range'])") | $(field "$json" "'%.3f' % r['q_min']") | $(field "$json" "'%.3f' % r['q_mean']") | $spc |" >>"$out"
   done
@@ -45,7 +44,7 @@ q_min at 0.383 (see tests/adapt/acceptance_test.cpp).
 EOF2
 
 # --- one pass, 60x60 start, linear-2d-x10 -----------------------------------------------------
-$PY "$TOOLS/gen.py" linear-2d-x10 60 "$W/x10"
+bench_gen linear-2d-x10 60 "$W/x10"
 {
   echo
   echo "### One pass: linear-2d-x10 (every size / 10) from a 60x60 grid, gradation off"
@@ -62,7 +61,7 @@ run_pass() {  # NAME CMD...
   done
   local med; med=$(printf '%s\n' "${times[@]}" | sort -n | sed -n 2p)
   local secs=${med% *} kb=${med#* }
-  json=$($PY "$TOOLS/meshcheck.py" linear-2d-x10 "$W/pass.mesh" --json)
+  json=$(bench_check linear-2d-x10 "$W/pass.mesh")
   local n; n=$(field "$json" "r['elements']")
   echo "| $name | $n | $(field "$json" "'%.2f%%' % (100*r['len_in_range'])") | $(field "$json" "'%.3f' % r['q_min']") | $(field "$json" "'%.3f' % r['q_mean']") | $secs | $(awk -v n="$n" -v s="$secs" 'BEGIN{printf "%.0f", n/s}') | $((kb / 1024)) |" >>"$out"
 }

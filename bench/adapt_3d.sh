@@ -11,8 +11,7 @@ set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
 ANISO=${1:-$root/build/bin/aniso}
-TOOLS=$(cd "$root/../shared/tools" && pwd)
-PY=/usr/bin/python3
+source "$here/lib.sh"
 W=$(mktemp -d); trap 'rm -rf "$W"' EXIT
 out=$W/table.md
 
@@ -22,7 +21,7 @@ build_type=$(grep -m1 '^CMAKE_BUILD_TYPE' "$(dirname "$(dirname "$ANISO")")/CMak
 {
   echo "Written by \`bench/adapt_3d.sh\` on $(date -u +%Y-%m-%d), $(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)), ${build_type:-unknown} build, load average at start $(cut -d' ' -f1 /proc/loadavg)."
   echo
-  echo "### Reference protocol: 10x10x10 Kuhn start, 5 cycles (adapt; re-sample the analytic metric)"
+  echo "### Reference protocol: 10x10x10 Kuhn start, 5 cycles (adapt; re-sample the analytic metric); measured by $CHECKER"
   echo
   echo "s per cycle: wall seconds of one \`aniso adapt\` run (read, adapt, write), mean of the cycles (first cycle in brackets);"
   echo "tets/s: output tetrahedra per wall second, over all cycles; bytes/tet: peak resident memory / largest output."
@@ -34,7 +33,7 @@ build_type=$(grep -m1 '^CMAKE_BUILD_TYPE' "$(dirname "$(dirname "$ANISO")")/CMak
 run_case() {  # run_case CASE N CYCLES GRAD
   local case_=$1 n=$2 cycles=$3 grad=$4
   local extra=(); [ "$grad" = off ] && extra=(--hgrad -1)
-  $PY "$TOOLS/gen.py" "$case_" "$n" "$W/cur"
+  bench_gen "$case_" "$n" "$W/cur"
   local walls=() tets=0 wall_sum=0 peak=0 maxn=0
   for i in $(seq 1 "$cycles"); do
     /usr/bin/time -f "%e %U %M" -o "$W/time" "$ANISO" adapt "$W/cur.mesh" --metric "$W/cur.sol" -o "$W/next.mesh" \
@@ -48,9 +47,9 @@ run_case() {  # run_case CASE N CYCLES GRAD
     [ "$kb" -gt "$peak" ] && peak=$kb
     [ "$nt" -gt "$maxn" ] && maxn=$nt
     echo "  $case_ ($grad) cycle $i: $wall s wall, $user s user, $nt tetrahedra, $((kb / 1024)) MB" >&2
-    $PY "$TOOLS/gen.py" --resample "$case_" "$W/cur.mesh" "$W/cur.sol"
+    bench_resample "$case_" "$W/cur.mesh" "$W/cur.sol"
   done
-  local json; json=$($PY "$TOOLS/meshcheck.py" "$case_" "$W/cur.mesh" --json)
+  local json; json=$(bench_check "$case_" "$W/cur.mesh")
   local spc; spc=$(awk -v s="$wall_sum" -v c="$cycles" 'BEGIN{printf "%.2f", s/c}')
   echo "| $case_ ($n^3, $cycles cycles) | $grad | aniso | $(field "$json" "r['elements']") | $(field "$json" "'%.2f' % r['elements_over_target']") | $(field "$json" "'%.2f%%' % (100*r['len_in_range'])") | $(field "$json" "'%.3f' % r['q_min']") | $(field "$json" "'%.3f' % r['q_mean']") | $spc (${walls[0]}) | $(awk -v n="$tets" -v s="$wall_sum" 'BEGIN{printf "%.0f", n/s}') | $((peak / 1024)) | $(awk -v b="$peak" -v n="$maxn" 'BEGIN{printf "%.0f", 1024*b/n}') |" >>"$out"
 }

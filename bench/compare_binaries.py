@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Side by side, in one run: every figure of the README's results table for two aniso binaries
 (an earlier build and this one), so that a change to the engine is judged on ratios measured
-under the same load. Needs ../shared/tools (the reference protocol and its checker).
+under the same load. Uses ../shared/tools (the reference protocol's gen.py and checker) when it
+is beside the clone, else bench/lib.sh's fallback: tests/support/cases.sh and `aniso stats`.
 
 Usage: bench/compare_binaries.py OLD NEW [--quick] [--only SECTION,...]
 Prints a Markdown report (tables old | new) on stdout; progress on stderr.
@@ -27,15 +28,33 @@ def run(cmd, **kw):
     return p, time.monotonic() - t
 
 
+HAVE_TOOLS = os.path.isdir(TOOLS)
+CHECKER = "meshcheck.py" if HAVE_TOOLS else "aniso stats"
+ANISO_FOR_CASES = os.path.join(ROOT, "build", "bin", "aniso")  # writes the cases without ../shared
+
+
+def lib(fn, *args):
+    """bench/lib.sh's bench_gen / bench_resample / bench_check (with or without ../shared)."""
+    script = 'root="$1"; ANISO="$2"; shift 2; source "$root/bench/lib.sh" 2>/dev/null; "$@"'
+    return run(["bash", "-c", script, "lib", ROOT, ANISO_FOR_CASES, fn, *args])[0]
+
+
+def gen(case, n, stem):
+    lib("bench_gen", case, str(n), stem)
+
+
+def resample(case, mesh, sol):
+    lib("bench_resample", case, mesh, sol)
+
+
 def check(case, mesh):
-    p, _ = run([PY, os.path.join(TOOLS, "meshcheck.py"), case, mesh, "--json"])
-    return json.loads(p.stdout)
+    return json.loads(lib("bench_check", case, mesh).stdout)
 
 
 def protocol(binary, case, n, cycles, w, tag):
     """The reference protocol (gradation off): start, CYCLES x (adapt; re-sample), checker JSON."""
     stem = os.path.join(w, tag)
-    run([PY, os.path.join(TOOLS, "gen.py"), case, str(n), stem])
+    gen(case, n, stem)
     wall = 0.0
     for _ in range(cycles):
         p, t = run([binary, "adapt", stem + ".mesh", "--metric", stem + ".sol", "-o", stem + "_n.mesh", "--hgrad", "-1", "-v", "-1"])
@@ -43,7 +62,7 @@ def protocol(binary, case, n, cycles, w, tag):
             raise SystemExit("%s %s: %s" % (binary, case, p.stderr))
         wall += t
         os.replace(stem + "_n.mesh", stem + ".mesh")
-        run([PY, os.path.join(TOOLS, "gen.py"), "--resample", case, stem + ".mesh", stem + ".sol"])
+        resample(case, stem + ".mesh", stem + ".sol")
     r = check(case, stem + ".mesh")
     r["seconds_per_cycle"] = wall / cycles
     return r
@@ -73,7 +92,7 @@ def one_pass(bins, w, case, n, extra, repeats):
     measure (sequential wall times drifted by 20% between the runs of one binary). Reports the
     median CPU time and the median of the per-pair ratios new/old."""
     stem = os.path.join(w, "%s_%d" % (case, n))
-    run([PY, os.path.join(TOOLS, "gen.py"), case, str(n), stem])
+    gen(case, n, stem)
     cpu = {name: [] for name, _ in bins}
     ratios = []
     res = {}
@@ -208,6 +227,10 @@ def main():
         args = [a for a in args if a != sys.argv[sys.argv.index("--only") + 1]]
     old, new = (os.path.abspath(a) for a in args[:2])
     bins = [("old", old), ("new", new)]
+    global ANISO_FOR_CASES
+    ANISO_FOR_CASES = new
+    if not HAVE_TOOLS:
+        log("../shared/tools not found: cases from tests/support/cases.sh, figures by aniso stats")
     want = lambda s: only is None or s in only
     out = ["Written by `bench/compare_binaries.py` on %s: %d cores (%s), load average at start %s." % (
         time.strftime("%Y-%m-%d"), os.cpu_count(), open("/proc/cpuinfo").read().split("model name")[1].split(":")[1].split("\n")[0].strip(),
@@ -215,11 +238,11 @@ def main():
         "old = `%s`, new = `%s`." % (old, new)]
     with tempfile.TemporaryDirectory() as w:
         if want("protocol2d"):
-            out += table("Reference protocol 2D: 20x20, 5 cycles, gradation off (meshcheck.py)",
+            out += table("Reference protocol 2D: 20x20, 5 cycles, gradation off (%s)" % CHECKER,
                          ["case", "binary", "elements", "n/target", "in band", "q_min", "q_mean", "s/cycle"],
                          section_protocol(bins, w, [("linear-2d", 20), ("rotated-2d", 20)]))
         if want("protocol3d"):
-            out += table("Reference protocol 3D: 10x10x10 Kuhn, 5 cycles, gradation off (meshcheck.py)",
+            out += table("Reference protocol 3D: 10x10x10 Kuhn, 5 cycles, gradation off (%s)" % CHECKER,
                          ["case", "binary", "elements", "n/target", "in band", "q_min", "q_mean", "s/cycle"],
                          section_protocol(bins, w, [("linear-3d-ugawg", 10), ("polar1-3d", 10)]))
         reps = 2 if quick else 6  # even: each binary as often on either core

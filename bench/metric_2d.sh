@@ -11,27 +11,27 @@ set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
 ANISO=${1:-$root/build/bin/aniso}
-TOOLS=$(cd "$root/../shared/tools" && pwd)
-PY=/usr/bin/python3
+source "$here/lib.sh"  # meshcheck.py's columns only when ../shared/tools is there
 command -v FreeFem++ >/dev/null || { echo "FreeFem++ not found (Debian package freefem++)"; exit 1; }
 W=$(mktemp -d); trap 'rm -rf "$W"' EXIT
 out=$W/table.md
 F2='tanh(60*x)-tanh(60*(x-y)-30)'
 CIRCLE='tanh(50*(sqrt((x-0.5)^2+(y-0.5)^2)-0.25))'
-$PY "$TOOLS/gen.py" tanh-2d 20 "$W/s20" >/dev/null
-$PY "$TOOLS/gen.py" tanh-2d 100 "$W/s100" >/dev/null
+"$ANISO" generate square 20 -o "$W/s20.mesh" >/dev/null   # gen.py's grids
+"$ANISO" generate square 100 -o "$W/s100.mesh" >/dev/null
 
 # row TOOL FUNCTION CASE MESH SECONDS: one table row measured on MESH
 row() {
   local tool=$1 fn=$2 case_=$3 mesh=$4 secs=$5
   "$ANISO" error "$mesh" --function "$fn" --json -v -1 >"$W/e.json"
-  $PY "$TOOLS/meshcheck.py" "$case_" "$mesh" --json >"$W/m.json"
+  if [ -n "$TOOLS" ]; then $PY "$TOOLS/meshcheck.py" "$case_" "$mesh" --json >"$W/m.json"; else echo '{}' >"$W/m.json"; fi
   $PY - "$W/e.json" "$W/m.json" "$tool" "$secs" <<'PYEOF' >>"$out"
 import json, sys
 e, m = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
 secs = "" if sys.argv[4] == "-" else "%.2f" % float(sys.argv[4])
-print("| %s | %d | %.2e | %.2e | %.2e | %.2e | %.3g | %s |" % (sys.argv[3], e["elements"], e["l2"], m["interp_err_l2"],
-      e["max"], m["interp_err_max"], e["sigma_max"], secs))
+g = lambda k: "%.2e" % m[k] if k in m else "—"  # no meshcheck.py: no cross-check
+print("| %s | %d | %.2e | %s | %.2e | %s | %.3g | %s |" % (sys.argv[3], e["elements"], e["l2"], g("interp_err_l2"),
+      e["max"], g("interp_err_max"), e["sigma_max"], secs))
 PYEOF
 }
 
@@ -116,7 +116,7 @@ for spec in "f2|$F2|tanh-2d|1" "circle front tanh(50(r − 0.25))|$CIRCLE|circle
     read -r na sa <<<"$(aniso_run s20 $n "$fn" "$W/a20.mesh")"
     read -r nb sb <<<"$(aniso_run s100 $n "$fn" "$W/a100.mesh")"
     k=$($PY -c "print(round(($na / 2) ** 0.5))")
-    $PY "$TOOLS/gen.py" "$case_" "$k" "$W/u" >/dev/null
+    "$ANISO" generate square "$k" -o "$W/u.mesh" >/dev/null
     row "uniform ${k}x$k" "$fn" "$case_" "$W/u.mesh" -
     row "Aniso from 20x20" "$fn" "$case_" "$W/a20.mesh" "$sa"
     row "Aniso from 100x100" "$fn" "$case_" "$W/a100.mesh" "$sb"

@@ -125,7 +125,7 @@ refused "give exactly one of" "$W/sq.mesh" --sizes 1 1 --natural
 if have_tools "comparison of tests/support/cases.sh with cases.py (gen.py --resample)"; then
   "$ANISO" adapt "$W/sq.mesh" --metric "$W/rot.sol" -o "$W/rot_adapted.mesh" -v -1 >/dev/null 2>&1
   "$ANISO" adapt "$W/cube.mesh" --metric "$W/polar.sol" -o "$W/polar_adapted.mesh" -v -1 >/dev/null 2>&1
-  for case_ in linear-2d linear-2d-fine linear-2d-x10 rotated-2d linear-3d linear-3d-ugawg polar1-3d; do
+  for case_ in linear-2d linear-2d-fine linear-2d-x10 rotated-2d linear-3d linear-3d-ugawg linear-3d-x2 polar1-3d; do
     shape=$(case_shape "$case_")
     for mesh in "$W/$( [ "$shape" = square ] && echo sq || echo cube).mesh" "$W/$( [ "$shape" = square ] && echo rot || echo polar)_adapted.mesh"; do
       case_resample "$case_" "$mesh" "$W/ours.sol" || { fail "$case_: aniso metric"; continue; }

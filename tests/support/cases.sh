@@ -27,6 +27,8 @@ case_metric_args() {
     rotated-2d) CASE_METRIC=(--sizes 0.05 0.005 --angle 'pi/6') ;;
     linear-3d) CASE_METRIC=(--sizes 0.1 0.1 '0.01 + 2*(0.1 - 0.01)*abs(z - 0.5)') ;;
     linear-3d-ugawg) CASE_METRIC=(--sizes 0.1 0.1 '0.001 + 2*(0.1 - 0.001)*abs(z - 0.5)') ;;
+    # every size / 2, written as cases.py computes it ((1/h²)·2², as linear-2d-x10)
+    linear-3d-x2) CASE_METRIC=(--tensor '1/0.1^2*4' 0 '1/0.1^2*4' 0 0 '1/(0.001 + 2*(0.1 - 0.001)*abs(z - 0.5))^2*4') ;;
     polar1-3d) CASE_METRIC=(--sizes '0.001 + 2*(0.1 - 0.001)*abs(hypot(x, y) - 0.5)' 0.1 0.1 --angle 'atan2(y, x)') ;;
     *) echo "cases.sh: no analytic metric for case '$1'" >&2; return 1 ;;
   esac
