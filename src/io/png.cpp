@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
+#include <cstdio>
 #include <cmath>
 #include <new>
 #include <string>
@@ -143,7 +145,44 @@ class Canvas {
   int cx0_ = 0, cy0_ = 0, cx1_ = 0, cy1_ = 0;
 };
 
-void draw_legend(Canvas& canvas, const PictureLayout& L) {
+constexpr int kLegendChars = 10;  ///< the caption's characters drawn (the numbers are shorter)
+
+/// A 3 x 5 pixel font (each row 3 bits, left column high), drawn 2x: the colour bar's numbers and
+/// caption, upper case. Unknown characters are blank.
+std::uint16_t glyph(char c) {
+  static const char* const kChars = "0123456789.-+ABCDEFGHIJKLMNOPQRSTUVWXYZ_";
+  static const std::uint16_t kRows[] = {
+      075557, 026227, 071747, 071717, 055711, 074717, 074757, 071111, 075757, 075717,  // 0-9
+      000002, 000700, 002720,                                                          // . - +
+      025755, 065656, 034443, 065556, 074647, 074644, 034553, 055755, 072227, 011152,  // A-J
+      055655, 044447, 057755, 065555, 025552, 065644, 025563, 065655, 034216, 072222,  // K-T
+      055557, 055552, 055775, 055255, 055222, 071247, 000007};                         // U-Z _
+  const char u = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  for (int i = 0; kChars[i]; ++i)
+    if (kChars[i] == u) return kRows[i];
+  return 0;
+}
+
+/// `text` at (x, y) (its top left), black, glyphs 6 x 10 pixels on an 8-pixel advance.
+void draw_text(Canvas& canvas, int x, int y, const std::string& text) {
+  for (char c : text) {
+    const std::uint16_t g = glyph(c);
+    for (int row = 0; row < 5; ++row)
+      for (int col = 0; col < 3; ++col)
+        if ((g >> (3 * (4 - row) + (2 - col))) & 1)
+          for (int dy = 0; dy < 2; ++dy)
+            for (int dx = 0; dx < 2; ++dx) canvas.set(x + 2 * col + dx, y + 2 * row + dy, {0, 0, 0});
+    x += 8;
+  }
+}
+
+std::string short_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+void draw_legend(Canvas& canvas, const PictureLayout& L, const PictureOptions& options) {
   const int x0 = static_cast<int>(L.left) + L.width + 15;
   const int h = static_cast<int>(std::min(300.0, std::max(120.0, 0.6 * L.height)));
   const int y0 = static_cast<int>(L.top);
@@ -155,6 +194,10 @@ void draw_legend(Canvas& canvas, const PictureLayout& L) {
   const double corners[4][2] = {{x0 - 1.0, y0 - 1.0}, {x0 + 16.0, y0 - 1.0},
                                 {x0 + 16.0, y0 + h * 1.0}, {x0 - 1.0, y0 + h * 1.0}};
   for (int k = 0; k < 4; ++k) canvas.line(corners[k], corners[(k + 1) % 4], black, 1);
+  // the bar's ends and its caption, right of it (as the SVG's legend)
+  draw_text(canvas, x0 + 22, y0, short_number(options.value_max));
+  draw_text(canvas, x0 + 22, y0 + h - 10, short_number(options.value_min));
+  draw_text(canvas, x0 + 22, y0 + h / 2 - 5, options.legend_label.substr(0, kLegendChars));
 }
 
 }  // namespace
@@ -164,7 +207,7 @@ RgbImage render_mesh_image(const Mesh& mesh, const std::vector<double>& cell_val
   io_detail::check_picture_input("", mesh, cell_value, options);
   const int margin = 10;
   const PictureLayout L = io_detail::picture_layout(mesh, options, margin, margin);
-  const int legend_w = cell_value.empty() ? 0 : 45;
+  const int legend_w = cell_value.empty() ? 0 : 40 + 8 * kLegendChars;
   Canvas canvas(L.width + 2 * margin + legend_w, L.height + 2 * margin);
   auto pixel = [&](Index v, double* p) {
     p[0] = L.px(mesh.point(v)[0]);
@@ -195,7 +238,7 @@ RgbImage render_mesh_image(const Mesh& mesh, const std::vector<double>& cell_val
     canvas.line(a, b, {0, 0, 0}, 2);
   }
   canvas.clip(0, 0, canvas.width(), canvas.height());
-  if (!cell_value.empty()) draw_legend(canvas, L);
+  if (!cell_value.empty()) draw_legend(canvas, L, options);
   return canvas.take();
 }
 

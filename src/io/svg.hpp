@@ -1,6 +1,6 @@
 #pragma once
 /// Pictures of planar meshes: SVG (vector, with title and colour-bar legend) and PNG (raster,
-/// written by our own minimal encoder: stored deflate blocks, CRC32, Adler32; no zlib).
+/// deflated by zlib, its colour bar labelled with its range and caption in a 3 x 5 pixel font).
 ///
 /// Triangles are filled by a colour map of one value per triangle (e.g. the quality in [0,1]);
 /// edges are thin dark lines, boundary edges (the mesh's edge array) thicker black lines.

@@ -110,7 +110,7 @@ TEST(Png, DecodesToTheRenderedRasterWithColoursAtCentroids) {
   // Compressed: two flat triangles and a few lines deflate to under 2% of the 330 kB of pixels
   // (stored blocks, as the encoder wrote before zlib, took 100%).
   EXPECT_LT(png.idat_bytes, ref.rgb.size() / 50) << png.idat_bytes;
-  EXPECT_EQ(img.width, 300 + 20 + 45);  // margins and colour bar
+  EXPECT_EQ(img.width, 300 + 20 + 40 + 8 * 10);  // margins, colour bar and its labels
   for (Index t = 0; t < 2; ++t) {
     double cx = 0, cy = 0;
     for (int j = 0; j < 3; ++j) {
@@ -125,6 +125,35 @@ TEST(Png, DecodesToTheRenderedRasterWithColoursAtCentroids) {
   const std::uint8_t* edge = &img.rgb[(static_cast<std::size_t>(160) * img.width + 10) * 3];
   EXPECT_EQ(edge[0] + edge[1] + edge[2], 0);
   EXPECT_EQ(img.rgb[(static_cast<std::size_t>(2) * img.width + 2) * 3], 255);
+}
+
+/// Black pixels right of the colour bar (its labels), by band of rows.
+int label_pixels(const RgbImage& img, int x_from, int y0, int y1) {
+  int n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x_from; x < img.width; ++x) {
+      const std::uint8_t* p = &img.rgb[(static_cast<std::size_t>(y) * img.width + x) * 3];
+      n += p[0] + p[1] + p[2] == 0;
+    }
+  return n;
+}
+
+TEST(Png, ColourBarIsLabelledWithItsRangeAndCaption) {
+  const Mesh m = square_grid(2, 2);
+  const std::vector<double> q(m.n_triangles(), 0.5);
+  PictureOptions o;
+  o.width = 300;
+  const RgbImage a = render_mesh_image(m, q, o);
+  const int x_labels = 10 + 300 + 15 + 22;  // right of the bar
+  const int top = label_pixels(a, x_labels, 10, 20), middle = label_pixels(a, x_labels, 20, 300);
+  EXPECT_GT(top, 10);     // "1"
+  EXPECT_GT(middle, 50);  // "QUALITY" and "0"
+  o.value_max = 2.5;
+  o.legend_label = "u";
+  const RgbImage b = render_mesh_image(m, q, o);
+  EXPECT_GT(label_pixels(b, x_labels, 10, 20), top);         // "2.5" has more ink than "1"
+  EXPECT_LT(label_pixels(b, x_labels, 20, 300), middle);     // "U" less than "QUALITY"
+  EXPECT_EQ(label_pixels(render_mesh_image(m, {}, PictureOptions{}), 10 + 1000 + 10, 0, 10), 0);  // no values: no bar
 }
 
 TEST(Svg, PolygonsColoursTitleLegendAndAspect) {
@@ -170,7 +199,7 @@ TEST(Png, WindowZoomsAndClipsToTheMeshArea) {
   o.window = {0.25, 0.25, 0.75, 0.75};
   o.draw_edges = false;
   const RgbImage img = render_mesh_image(m, q, o);
-  EXPECT_EQ(img.width, 200 + 20 + 45);
+  EXPECT_EQ(img.width, 200 + 20 + 40 + 8 * 10);  // margins, colour bar and its labels
   EXPECT_EQ(img.height, 200 + 20);
   int checked = 0;
   for (Index t = 0; t < m.n_triangles(); ++t) {
