@@ -44,6 +44,9 @@ Command add_hde(CLI::App& root);
 Command add_solve(CLI::App& root);
 Command add_compare(CLI::App& root);
 
+/// Prints a reader's warnings about `path`, naming the file once.
+void warn_about(const Log& log, const std::string& path, const std::vector<std::string>& warnings);
+
 /// Reads a mesh by extension, printing reader warnings to stderr at verbosity ≥ 1.
 Mesh load_mesh(const std::string& path, const Log& log);
 

@@ -48,7 +48,7 @@ P1Field load_p1_field(const std::string& mesh_path, const std::string& sol_path,
     throw InputError(mesh_path, 0, "aniso compare measures P1 fields on planar triangle meshes");
   std::vector<std::string> warnings;
   std::vector<VertexField> fields = read_fields(sol_path, f.mesh, &warnings);
-  for (const auto& w : warnings) log.warn(sol_path + ": " + w);
+  warn_about(log, sol_path, warnings);
   for (VertexField& field : fields)
     if (field.kind == VertexField::kScalar) {
       f.u = std::move(field.values);

@@ -28,7 +28,7 @@ std::unique_ptr<LiftSource2> make_source(const HdeArgs& a, const Mesh& mesh, con
   if (!a.function.empty()) return std::make_unique<ExpressionLift>(Expression::parse(a.function));
   std::vector<std::string> warnings;
   const std::vector<VertexField> fields = read_fields(a.field, mesh, &warnings);
-  for (const auto& w : warnings) log.warn(a.field + ": " + w);
+  warn_about(log, a.field, warnings);
   for (const VertexField& f : fields)
     if (f.kind == VertexField::kScalar) {
       for (Index v = 0; v < f.size(); ++v)

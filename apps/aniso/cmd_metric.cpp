@@ -120,7 +120,7 @@ struct MetricArgs {
 std::vector<double> read_scalar_field(const Mesh& mesh, const std::string& path, const Log& log) {
   std::vector<std::string> warnings;
   const std::vector<VertexField> fields = read_fields(path, mesh, &warnings);
-  for (const auto& w : warnings) log.warn(path + ": " + w);
+  warn_about(log, path, warnings);
   for (const VertexField& f : fields) {
     if (f.kind != VertexField::kScalar) continue;
     for (Index v = 0; v < f.size(); ++v)

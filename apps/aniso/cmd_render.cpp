@@ -43,7 +43,7 @@ int run_render(const RenderArgs& a) {
     // the bar from the field's smallest to its largest value
     std::vector<std::string> warnings;
     const std::vector<VertexField> fields = read_fields(a.field, mesh, &warnings);
-    for (const auto& w : warnings) log.warn(a.field + ": " + w);
+    warn_about(log, a.field, warnings);
     if (fields.empty() || fields[0].kind != VertexField::kScalar)
       throw InputError(a.field, 0, "holds no scalar field (render --field draws one value per vertex)");
     const std::vector<double>& u = fields[0].values;

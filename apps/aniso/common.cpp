@@ -8,10 +8,15 @@
 
 namespace aniso::cli {
 
+void warn_about(const Log& log, const std::string& path, const std::vector<std::string>& warnings) {
+  // the readers' warnings name the file (and line) already: not twice
+  for (const auto& w : warnings) log.warn(w.rfind(path, 0) == 0 ? w : path + ": " + w);
+}
+
 Mesh load_mesh(const std::string& path, const Log& log) {
   std::vector<std::string> warnings;
   Mesh m = read_mesh(path, &warnings);
-  for (const auto& w : warnings) log.warn(path + ": " + w);
+  warn_about(log, path, warnings);
   return m;
 }
 
@@ -40,7 +45,7 @@ std::vector<double> load_metric(const Mesh& mesh, const std::string& mesh_path, 
   }
   std::vector<std::string> warnings;
   std::vector<VertexField> fields = read_fields(path, mesh, &warnings);
-  for (const auto& w : warnings) log.warn(path + ": " + w);
+  warn_about(log, path, warnings);
   if (used_path) *used_path = path;
   for (const VertexField& f : fields) {
     if (f.kind == VertexField::kTensor) return f.values;
