@@ -219,8 +219,9 @@ int run_adapt(AdaptArgs& a) {
     if (res.boundary_deviation >= 0) j["boundary_deviation"] = res.boundary_deviation;
     std::printf("%s\n", j.dump().c_str());
   } else if (a.verbose >= 1) {
-    std::printf("metric  %s: about %.0f elements expected (%.3g MB)\n%s", metric_source.c_str(), res.expected_elements,
-                res.expected_elements * kBytesPerElement[in.dim] / 1e6,
+    std::printf("metric  %s: about %.0f elements expected (%.3g MB, %.2g s)\n%s", metric_source.c_str(),
+                res.expected_elements, res.expected_elements * kBytesPerElement[in.dim] / 1e6,
+                res.expected_elements / kElementsPerSecond[in.dim],
                 adapt_report_text(adapt_run(res), times, total.seconds(), a.input, a.output).c_str());
     if (res.boundary_deviation >= 0)
       std::printf("  boundary     edges within %.3g of the curved boundary (--hausd %g)\n", res.boundary_deviation,

@@ -91,9 +91,9 @@ void refuse_too_many(const Mesh& mesh, const std::vector<double>& metric, const 
   }
   char buf[400];
   std::snprintf(buf, sizeof buf,
-                "asks for about %.3g elements (%.3g GB), more than --max-elements %.3g; its smallest size is %.3g, "
-                "at vertex %d (%.6g, %.6g%s)",
-                expected, expected * kBytesPerElement[D] / 1e9, max_elements, 1.0 / std::sqrt(largest), worst + 1,
+                "asks for about %.3g elements (%.3g GB, %.2g hours), more than --max-elements %.3g; its smallest "
+                "size is %.3g, at vertex %d (%.6g, %.6g%s)",
+                expected, expected * kBytesPerElement[D] / 1e9, expected / kElementsPerSecond[D] / 3600, max_elements, 1.0 / std::sqrt(largest), worst + 1,
                 mesh.point(worst)[0], mesh.point(worst)[1],
                 D == 3 ? (", " + std::to_string(mesh.point(worst)[2])).c_str() : "");
   throw InputError(source, 0, buf);
@@ -214,6 +214,14 @@ AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric
   prepare_metric_field(mesh, D, metric, metric_source, opt);
   res.expected_elements = expected_element_count(D, metric_complexity(mesh, metric));
   refuse_too_many<D>(mesh, metric, metric_source, res.expected_elements, opt.max_elements);
+  // a run that will take a while says so before it starts (the summary has it too)
+  if (res.expected_elements / kElementsPerSecond[D] > 2) {
+    char line[200];
+    std::snprintf(line, sizeof line, "adapting to %s: about %.0f elements expected (%.3g MB, %.2g s)", metric_source.c_str(),
+                  res.expected_elements, res.expected_elements * kBytesPerElement[D] / 1e6,
+                  res.expected_elements / kElementsPerSecond[D]);
+    opt.log.info(1, line);
+  }
   res.times.add("prepare", sw.seconds());
 
   sw.restart();

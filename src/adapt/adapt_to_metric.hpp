@@ -65,6 +65,9 @@ struct AdaptToMetricResult {
 /// Bytes of memory per output element at the peak of a run, measured (bench/RESULTS.md): what
 /// the estimate printed before a run is made of.
 constexpr double kBytesPerElement[4] = {0, 0, 220, 520};
+/// Output elements per second of one adaptation pass from a coarse start, measured the same way
+/// (a run from a mesh already close to the field is faster): the time printed before a run.
+constexpr double kElementsPerSecond[4] = {0, 0, 70000, 20000};
 
 /// Adapts a mesh of dimension D (2: planar triangles, 3: tetrahedra) to the vertex metric
 /// `metric` (stride sym_size(D), the Medit order). `metric_source` names the metric in error
