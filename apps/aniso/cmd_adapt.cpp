@@ -275,6 +275,10 @@ Command add_adapt(CLI::App& root) {
   app->add_flag("--nosurf", args->nosurf, "the boundary kept as it is: no boundary vertex or facet changed (MMG's -nosurf)");
   app->add_flag("--defaults", args->defaults, "print the parameters' defaults and exit (MMG's -val)");
   add_hessian_options(app, args->h, false);
+  app->footer(
+      "MMG's command line works as is: -in -out -sol -met -hmin -hmax -hsiz -hausd -hgrad -ar -nr -optim\n"
+      "-noinsert -noswap -nomove -nosurf -d (= --check) -val (= --defaults) -v; -A -nofem -opnbdy -octree\n"
+      "are what Aniso does anyway; the other MMG options are refused by name (exit 2). README.md: the table.");
   return {app, [args] { return run_adapt(*args); }};
 }
 
