@@ -150,12 +150,13 @@ void unfreeze_boundary(const Mesh& in, Mesh& out) {
 }
 
 /// The largest distance between a boundary edge and the curve the engine reconstructs through
-/// it (9 points per edge): how far the discrete boundary is from the smooth one, what --hausd
-/// bounds. Planar meshes; -1 in 3D (not measured yet).
+/// it (9 points per edge; in 3D the PN patch of each boundary face): how far the discrete
+/// boundary is from the smooth one, what --hausd bounds.
 template <int D>
 double boundary_deviation(SimplexMesh<D, D>& m, const BoundaryOptions& options) {
   if constexpr (D == 3) {
-    return -1;
+    (void)options;
+    return surface_deviation(m);  // the vertex normals of the run's classification stay
   } else {
     const BoundaryRules<2, 2> rules(m, options);  // the tags of the run's classification stay
     double worst = 0;

@@ -57,8 +57,7 @@ struct AdaptToMetricResult {
   /// Empty when the targets were met; else why not (exit code 1 of the CLI).
   std::string unmet;
   double expected_elements = 0;  ///< the metric's estimate of the unit mesh's count (∫√det M)
-  /// Largest distance of a boundary edge from the curved reconstruction through it (planar
-  /// meshes; -1: not measured).
+  /// Largest distance of a boundary edge (3D: face) from the curved reconstruction through it.
   double boundary_deviation = -1;
 };
 

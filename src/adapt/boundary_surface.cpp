@@ -292,6 +292,33 @@ Vec3 tangential_part(const Vec3& d, const Vec3& n) {
   return nn > 0 ? d - (dot(d, n) / nn) * n : d;
 }
 
+/// The normals the PN patch of boundary face slot s uses at its three corners (kFacet order),
+/// turned to the face's side: a surface vertex's own; at a ridge or corner vertex the face's
+/// surface corners' normals mirrored to it, as edge_end_normal does (the face's own normal is a
+/// chord's), else the face's normal.
+void face_corner_normals(const VolumeMesh& m, Index s, Vec3 nq[3]) {
+  const Index* p = m.cell(s / 4);
+  Index x[3];
+  for (int j = 0; j < 3; ++j) x[j] = p[Simplex<3>::kFacet[s % 4][j]];
+  const Vec3 un = unit(cross(m.point(x[1]) - m.point(x[0]), m.point(x[2]) - m.point(x[0])));
+  for (int j = 0; j < 3; ++j) {
+    nq[j] = un;
+    if (is_surface_vertex(m, x[j])) {
+      nq[j] = m.direction(x[j]);
+    } else {
+      Vec3 sum{{0, 0, 0}};
+      for (int o = 0; o < 3; ++o)
+        if (o != j && is_surface_vertex(m, x[o])) {
+          Vec3 mn = mirrored_normal(m, x[j], x[o]);
+          if (dot(mn, un) < 0) mn = -1.0 * mn;
+          sum = sum + mn;
+        }
+      if (norm(sum) > 0) nq[j] = unit(sum);
+    }
+    if (dot(nq[j], un) < 0) nq[j] = -1.0 * nq[j];
+  }
+}
+
 /// The point of the PN surface over the faces around v (v at its old place) that lies along the
 /// normal of the face containing the tangential trial point y. False when y leaves the faces.
 bool lift_to_surface(const VolumeMesh& m, const Ball& ball, const Vec3& y, Vec3& out) {
@@ -309,27 +336,7 @@ bool lift_to_surface(const VolumeMesh& m, const Ball& ball, const Vec3& y, Vec3&
       double w[3];
       for (int j = 0; j < 3; ++j) w[j] = dot(cross(q[(j + 1) % 3] - y, q[(j + 2) % 3] - y), n) / nn;
       if (w[0] < -1e-12 || w[1] < -1e-12 || w[2] < -1e-12) continue;
-      const Vec3 un = (1.0 / std::sqrt(nn)) * n;
-      Index x[3];
-      for (int j = 0; j < 3; ++j) x[j] = p[Simplex<3>::kFacet[i][j]];
-      for (int j = 0; j < 3; ++j) {
-        nq[j] = un;
-        if (is_surface_vertex(m, x[j])) {
-          nq[j] = m.direction(x[j]);
-        } else {
-          // a ridge or corner corner: the face's surface corners' normals mirrored to it, as
-          // edge_end_normal does (the face's own normal is a chord's)
-          Vec3 sum{{0, 0, 0}};
-          for (int o = 0; o < 3; ++o)
-            if (o != j && is_surface_vertex(m, x[o])) {
-              Vec3 mn = mirrored_normal(m, x[j], x[o]);
-              if (dot(mn, un) < 0) mn = -1.0 * mn;
-              sum = sum + mn;
-            }
-          if (norm(sum) > 0) nq[j] = unit(sum);
-        }
-        if (dot(nq[j], un) < 0) nq[j] = -1.0 * nq[j];
-      }
+      face_corner_normals(m, s, nq);
       out = pn_patch_point(q, nq, w);
       return true;
     }
@@ -338,6 +345,22 @@ bool lift_to_surface(const VolumeMesh& m, const Ball& ball, const Vec3& y, Vec3&
 }
 
 }  // namespace
+
+double surface_deviation(const VolumeMesh& m) {
+  // the PN patch at the centroid and the edge midpoints of every boundary face, against the face
+  static constexpr double kSamples[4][3] = {{1 / 3.0, 1 / 3.0, 1 / 3.0}, {0.5, 0.5, 0}, {0, 0.5, 0.5}, {0.5, 0, 0.5}};
+  double worst = 0;
+  for (Index s = 0; s < static_cast<Index>(m.fref.size()); ++s) {
+    if (m.fref[s] == kNoFacet || !m.alive_cell(s / 4) || (m.c2c[s] != kNone && m.c2c[s] < s)) continue;
+    Vec3 q[3], nq[3];
+    for (int j = 0; j < 3; ++j) q[j] = m.point(m.cell(s / 4)[Simplex<3>::kFacet[s % 4][j]]);
+    const Vec3 un = unit(cross(q[1] - q[0], q[2] - q[0]));
+    if (!(norm(un) > 0)) continue;
+    face_corner_normals(m, s, nq);
+    for (const auto& w : kSamples) worst = std::max(worst, std::fabs(dot(pn_patch_point(q, nq, w) - q[0], un)));
+  }
+  return worst;
+}
 
 void classify_boundary(VolumeMesh& m, const BoundaryOptions& opt) {
   const Index nv = m.vertex_capacity();

@@ -58,6 +58,11 @@ inline bool coplanar(const double* a, const double* b, const double* c, const do
 /// Distance from p to the triangle (a, b, c).
 double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 
+/// The largest distance between a boundary face and the surface the engine reconstructs over it
+/// (its PN patch, at the centroid and the edge midpoints): how far the discrete surface is from
+/// the smooth one, what --hausd bounds. Needs the vertex normals of classify_boundary.
+double surface_deviation(const VolumeMesh& mesh);
+
 template <>
 class BoundaryRules<3, 3> {
  public:

@@ -231,6 +231,9 @@ TEST(Adapt3D, HausdRefinesASphereUntilItsTrianglesAreWithinIt) {
     }
     EXPECT_LT(worst, hausd) << "hausd " << hausd;
     EXPECT_GT(worst, 0.2 * hausd) << "hausd " << hausd;  // and not refined far beyond it
+    // the reported deviation: the faces against their PN patches, the same order as the truth
+    EXPECT_LT(r.boundary_deviation, hausd);
+    EXPECT_GT(r.boundary_deviation, 0.5 * worst);
   }
 }
 
