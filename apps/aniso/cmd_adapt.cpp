@@ -147,6 +147,8 @@ void check_size_options(const AdaptArgs& a) {
   if (a.hsiz != 0 && !(a.hsiz > 0 && std::isfinite(a.hsiz)))
     throw InputError("--hsiz", 0, "must be positive and finite (got " + number(a.hsiz) + ")");
   if (!(a.opt.max_elements >= 1)) throw InputError("--max-elements", 0, "must be at least 1");
+  if (!(a.opt.max_memory_mb >= 0) || !std::isfinite(a.opt.max_memory_mb))
+    throw InputError("--max-memory", 0, "must be a positive number of megabytes");
   const int sources = !a.metric.empty() + (a.hsiz > 0) + a.optim;
   if (sources > 1) throw InputError("adapt", 0, "give one of --metric, --hsiz, --optim");
 }
@@ -269,6 +271,8 @@ Command add_adapt(CLI::App& root) {
   app->add_flag("--optim", args->optim, "keep the input's own sizes: adapt to its natural metric (MMG's -optim)");
   app->add_option("--max-elements", args->opt.max_elements,
                   "refuse a metric whose unit mesh would have more elements than this (default 5e7)");
+  app->add_option("--max-memory", args->opt.max_memory_mb,
+                  "refuse a metric whose run would need more than this many MB (MMG's -m; estimated)");
   app->add_flag("--noinsert", args->noinsert, "no vertex inserted or removed: swaps and moves only (MMG's -noinsert)");
   app->add_flag("--noswap", args->noswap, "no edge or face swapped (MMG's -noswap)");
   app->add_flag("--nomove", args->nomove, "no vertex moved (MMG's -nomove)");
@@ -277,7 +281,7 @@ Command add_adapt(CLI::App& root) {
   add_hessian_options(app, args->h, false);
   app->footer(
       "MMG's command line works as is: -in -out -sol -met -hmin -hmax -hsiz -hausd -hgrad -ar -nr -optim\n"
-      "-noinsert -noswap -nomove -nosurf -d (= --check) -val (= --defaults) -v; -A -nofem -opnbdy -octree\n"
+      "-noinsert -noswap -nomove -nosurf -d (= --check) -val (= --defaults) -m (= --max-memory) -v;\n-A -nofem -opnbdy -octree "
       "are what Aniso does anyway; the other MMG options are refused by name (exit 2). README.md: the table.");
   return {app, [args] { return run_adapt(*args); }};
 }

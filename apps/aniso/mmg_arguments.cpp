@@ -48,7 +48,7 @@ constexpr MmgOption kOptions[] = {
     {"-nofem", Take::kSame, "Aniso never forces a finite-element mesh (cells with every vertex on the boundary are kept)", 0},
     {"-opnbdy", Take::kSame, "Aniso always keeps the listed interior facets", 0},
     {"-octree", Take::kSame, "a tuning parameter of MMG's Delaunay insertion, which Aniso does not use", 1},
-    {"-m", Take::kRefuse, "Aniso has no memory cap; the complexity of the metric is what bounds a run", 1},
+    {"-m", Take::kRename, "--max-memory", 1},
     {"-rn", Take::kRefuse, "Aniso always renumbers its output (a Hilbert curve in 3D) and has no SCOTCH", -1},
     {"-default", Take::kRefuse, "Aniso reads no parameter files (DEFAULT.mmg*): give the options on the command line", 0},
     {"-f", Take::kRefuse, "Aniso reads no parameter files: give the options on the command line", 1},

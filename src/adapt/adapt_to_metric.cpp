@@ -91,7 +91,7 @@ void refuse_too_many(const Mesh& mesh, const std::vector<double>& metric, const 
   }
   char buf[400];
   std::snprintf(buf, sizeof buf,
-                "asks for about %.3g elements (%.3g GB, %.2g hours), more than --max-elements %.3g; its smallest "
+                "asks for about %.3g elements (%.3g GB, %.2g hours), more than the limit %.3g (--max-elements, -m); its smallest "
                 "size is %.3g, at vertex %d (%.6g, %.6g%s)",
                 expected, expected * kBytesPerElement[D] / 1e9, expected / kElementsPerSecond[D] / 3600, max_elements, 1.0 / std::sqrt(largest), worst + 1,
                 mesh.point(worst)[0], mesh.point(worst)[1],
@@ -214,7 +214,9 @@ AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric
   check_input_mesh(mesh, D, opt.mesh_source);
   prepare_metric_field(mesh, D, metric, metric_source, opt);
   res.expected_elements = expected_element_count(D, metric_complexity(mesh, metric));
-  refuse_too_many<D>(mesh, metric, metric_source, res.expected_elements, opt.max_elements);
+  const double limit = opt.max_memory_mb > 0 ? std::min(opt.max_elements, opt.max_memory_mb * 1e6 / kBytesPerElement[D])
+                                             : opt.max_elements;
+  refuse_too_many<D>(mesh, metric, metric_source, res.expected_elements, limit);
   // a run that will take a while says so before it starts (the summary has it too)
   if (res.expected_elements / kElementsPerSecond[D] > 2) {
     char line[200];

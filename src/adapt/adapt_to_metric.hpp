@@ -40,6 +40,8 @@ struct AdaptToMetricOptions {
   /// (the vertex asking for the smallest size is named): a stray tensor or a tiny --hmax would
   /// otherwise refine for minutes into many gigabytes.
   double max_elements = 5e7;
+  /// The same bound in megabytes of peak memory (MMG's -m), by kBytesPerElement; 0: none.
+  double max_memory_mb = 0;
   bool insert = true, swap = true, move = true;  ///< the operators that may run (MMG's -noinsert, …)
   /// Every boundary facet and vertex kept as it is (MMG's -nosurf): treated as required during
   /// the run, not marked required in the output.
