@@ -136,17 +136,23 @@ void freeze_boundary(SimplexMesh<D, D>& m) {
   }
 }
 
-/// The required marks freeze_boundary added, off again: a later run without -nosurf is free.
-void unfreeze_boundary(const Mesh& in, Mesh& out) {
-  auto any = [](const std::vector<std::uint8_t>& tags, std::uint8_t bit) {
-    return std::any_of(tags.begin(), tags.end(), [bit](std::uint8_t t) { return (t & bit) != 0; });
+/// The marks freeze_boundary added, off again, so that a later run without -nosurf is free: the
+/// input's vertices get their own corner and required tags back (frozen, every boundary vertex
+/// had become a required corner), the facets lose the required tag unless the input had some.
+void unfreeze_boundary(const Mesh& in, const std::vector<Index>& old_to_new, Mesh& out) {
+  constexpr std::uint8_t kFixed = kTagCorner | kTagRequired;
+  for (Index v = 0; v < in.n_vertices(); ++v) {
+    const Index w = old_to_new[v];  // the input's vertices keep their numbers in the work mesh
+    if (w != kNone) out.vertex_tags[w] = static_cast<std::uint8_t>((out.vertex_tags[w] & ~kFixed) | (in.vertex_tags[v] & kFixed));
+  }
+  auto any = [](const std::vector<std::uint8_t>& tags) {
+    return std::any_of(tags.begin(), tags.end(), [](std::uint8_t t) { return (t & kTagRequiredEntity) != 0; });
   };
-  auto clear = [](std::vector<std::uint8_t>& tags, std::uint8_t bit) {
-    for (auto& t : tags) t = static_cast<std::uint8_t>(t & ~bit);
+  auto clear = [](std::vector<std::uint8_t>& tags) {
+    for (auto& t : tags) t = static_cast<std::uint8_t>(t & ~kTagRequiredEntity);
   };
-  if (!any(in.vertex_tags, kTagRequired)) clear(out.vertex_tags, kTagRequired);
-  if (!any(in.edge_tags, kTagRequiredEntity)) clear(out.edge_tags, kTagRequiredEntity);
-  if (!any(in.triangle_tags, kTagRequiredEntity)) clear(out.triangle_tags, kTagRequiredEntity);
+  if (!any(in.edge_tags)) clear(out.edge_tags);
+  if (in.n_tetrahedra() > 0 && !any(in.triangle_tags)) clear(out.triangle_tags);  // 3D: the boundary faces
 }
 
 /// The largest distance between a boundary edge and the curve the engine reconstructs through
@@ -272,7 +278,7 @@ AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric
   res.metric.assign(kN * static_cast<size_t>(res.mesh.n_vertices()), 0.0);
   for (Index v = 0; v < work.vertex_capacity(); ++v)
     if (run.old_to_new[v] != kNone) model.point(v, work.point(v)).m.store(&res.metric[kN * static_cast<size_t>(run.old_to_new[v])]);
-  if (opt.freeze_boundary) unfreeze_boundary(mesh, res.mesh);
+  if (opt.freeze_boundary) unfreeze_boundary(mesh, run.old_to_new, res.mesh);
   res.times.add("finish", sw.seconds());
   res.unmet = unmet_targets(res.engine.converged, res.engine.passes, res.after.in_band);
   return res;

@@ -80,7 +80,8 @@ expect_rc 0 "-val" "$ANISO" adapt -val && grep -q -- "--hgrad 1.3" "$W/out" && p
 # what the options do
 count() { awk -v s="$2" '$1 == s {getline; print $1; exit}' "$1"; }
 "$ANISO" adapt "$S" -nosurf -hmax 0.05 -out "$O" -v -1 >/dev/null 2>&1
-[ "$(count "$O" Edges)" = "$(count "$S" Edges)" ] && ! grep -q Required "$O" && pass "-nosurf keeps the 40 boundary edges, none marked required" \
+[ "$(count "$O" Edges)" = "$(count "$S" Edges)" ] && ! grep -q Required "$O" && [ "$(count "$O" Corners)" = "$(count "$S" Corners)" ] \
+  && pass "-nosurf keeps the 40 boundary edges, none marked required, the corners the input's" \
   || fail "-nosurf: $(count "$O" Edges) boundary edges (input $(count "$S" Edges))"
 "$ANISO" adapt "$S" -noinsert -hmax 0.05 -out "$O" -v -1 >/dev/null 2>&1
 [ "$(count "$O" Vertices)" = "$(count "$S" Vertices)" ] && pass "-noinsert keeps the vertex count" || fail "-noinsert: $(count "$O" Vertices) vertices"
