@@ -39,15 +39,23 @@ double extent(const Mesh& mesh) {
 /// 2D: boundary edges are those of one triangle, plus the listed ones (interfaces); each with
 /// its ref (0 when unlisted).
 void planar_metric(const Mesh& mesh, const BoundaryHausdorffOptions& o, std::vector<double>& out) {
-  std::map<std::pair<Index, Index>, int> count;
+  // the edges of one triangle: sorted, they are the runs of length 1 (a map of every edge took
+  // longer than the rest of the preparation on large inputs)
+  std::vector<std::pair<Index, Index>> all;
+  all.reserve(3 * static_cast<size_t>(mesh.n_triangles()));
   for (Index t = 0; t < mesh.n_triangles(); ++t)
     for (int i = 0; i < 3; ++i) {
       const Index a = mesh.triangles[3 * t + i], b = mesh.triangles[3 * t + (i + 1) % 3];
-      ++count[{std::min(a, b), std::max(a, b)}];
+      all.push_back({std::min(a, b), std::max(a, b)});
     }
+  std::sort(all.begin(), all.end());
   std::map<std::pair<Index, Index>, int> ref;  // boundary edge → ref
-  for (const auto& [e, n] : count)
-    if (n == 1) ref[e] = 0;
+  for (size_t i = 0; i < all.size();) {
+    size_t j = i + 1;
+    while (j < all.size() && all[j] == all[i]) ++j;
+    if (j - i == 1) ref[all[i]] = 0;
+    i = j;
+  }
   for (Index e = 0; e < mesh.n_edges(); ++e) {
     const Index a = mesh.edges[2 * e], b = mesh.edges[2 * e + 1];
     ref[{std::min(a, b), std::max(a, b)}] = mesh.edge_ref[e];
