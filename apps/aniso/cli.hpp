@@ -57,6 +57,22 @@ Mesh load_mesh(const std::string& path, const Log& log);
 std::vector<double> load_metric(const Mesh& mesh, const std::string& mesh_path, const std::string& metric_path,
                                 double fallback_h, const Log& log, std::string* used_path, bool no_file = false);
 
+/// A triangle mesh of Dimension 3 whose vertices all lie in one plane z = c (Gmsh writes a 2D
+/// geometry so in .mesh): the planar mesh it is, to adapt as one and write back in 3D.
+struct FlatMesh {
+  bool flat = false;
+  double z = 0;
+  bool flipped = false;  ///< its triangles turned clockwise in the xy plane (seen from -z)
+  Mesh mesh;             ///< the planar mesh (dim 2, counter-clockwise), when flat
+};
+FlatMesh flatten_if_planar(const Mesh& mesh);
+/// A planar mesh back in the plane z = f.z, its triangles turned as the original's.
+Mesh unflatten(const FlatMesh& f, const Mesh& planar);
+/// 3D tensors (m11 m12 m22 m13 m23 m33) → their xy block (m11 m12 m22), per vertex.
+std::vector<double> planar_block(const std::vector<double>& m6);
+/// 2D tensors → 3D ones with the larger in-plane entry along z (a size no edge uses).
+std::vector<double> with_normal_size(const std::vector<double>& m3);
+
 /// `out.mesh` → `out.sol` (and `.meshb` → `.solb`, `.msh` → "": the metric goes inside).
 std::string sibling_sol_path(const std::string& mesh_path);
 

@@ -45,7 +45,25 @@ std::string io_detail_extension(const std::string& path) {
 }
 
 /// Writes the mesh, its metric (.sol beside it) and the optional pictures, all or nothing.
-void write_adapt_outputs(const AdaptArgs& a, const Mesh& mesh, const std::vector<double>& metric) {
+void write_adapt_outputs(const AdaptArgs& a, const Mesh& mesh, const std::vector<double>& metric,
+                         const FlatMesh* flat = nullptr) {
+  if (flat && flat->flat) {
+    // written back in the dimension it came in; qualities and pictures from the planar mesh
+    const Mesh space = unflatten(*flat, mesh);
+    const std::vector<double> m6 = with_normal_size(metric);
+    OutputBatch batch;
+    if (io_detail_extension(a.output) == ".msh")
+      write_gmsh(batch.add(a.output), space, {metric_field(m6, 3)}, 41, {"metric"});
+    else
+      write_mesh(batch.add(a.output), space);
+    const std::string sol = sibling_sol_path(a.output);
+    if (!sol.empty()) write_medit_sol(batch.add(sol), 3, {metric_field(m6, 3)});
+    if (!a.vtu.empty()) write_vtu(batch.add(a.vtu), space, {tensor_array("metric", m6, 3)},
+                                  {{"quality", 1, cell_qualities(mesh, metric)}});
+    if (!a.svg.empty()) write_svg(batch.add(a.svg), mesh, cell_qualities(mesh, metric), {});
+    batch.commit();
+    return;
+  }
   const int dim = mesh.dim;
   OutputBatch batch;
   if (io_detail_extension(a.output) == ".msh")  // the metric goes inside, as $NodeData "metric"
@@ -191,9 +209,13 @@ int run_adapt(AdaptArgs& a) {
   Stopwatch sw;
   if (a.output.empty()) a.output = default_output_path(a.input);
   check_adapt_outputs(a);
-  const Mesh in = load_mesh(a.input, a.opt.log);
+  const Mesh loaded = load_mesh(a.input, a.opt.log);
+  // a planar mesh written in Dimension 3 (z = c everywhere) is adapted as the planar mesh it is
+  const FlatMesh flat = flatten_if_planar(loaded);
+  const Mesh& in = flat.flat ? flat.mesh : loaded;
   std::string metric_source, metric_path;
-  std::vector<double> metric = run_metric(a, in, &metric_source, &metric_path);
+  std::vector<double> metric = run_metric(a, flat.flat && !a.optim ? loaded : in, &metric_source, &metric_path);
+  if (flat.flat && !a.optim) metric = planar_block(metric);  // read against the 3D mesh: its xy block
   const double t_read = sw.seconds();
   // outputs may never overwrite an input: checked before the work starts
   if (a.output.empty()) a.output = default_output_path(a.input);
@@ -204,10 +226,11 @@ int run_adapt(AdaptArgs& a) {
     if (!metric_path.empty()) check_output_is_not_input(out, metric_path);
   }
   if (!a.svg.empty() && in.dim != 2) throw InputError("--svg", 0, "pictures are planar: use --vtu for a tetrahedral mesh");
+  if (flat.flat) a.opt.log.info(1, a.input + ": triangles in the plane z = " + number(flat.z) + ": adapted as a planar mesh, written back in 3D");
   AdaptToMetricResult res = adapt_to_metric(in, std::move(metric), metric_source, a.opt);
 
   sw.restart();
-  write_adapt_outputs(a, res.mesh, res.metric);
+  write_adapt_outputs(a, res.mesh, res.metric, &flat);
   res.times.add("write", sw.seconds());
   PhaseTimes times;
   times.add("read", t_read);

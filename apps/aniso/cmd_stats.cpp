@@ -28,11 +28,14 @@ struct StatsArgs {
 int run_stats(const StatsArgs& a) {
   Log log;
   log.verbosity = a.verbose;
-  const Mesh mesh = load_mesh(a.input, log);
+  const Mesh loaded = load_mesh(a.input, log);
+  const FlatMesh flat = flatten_if_planar(loaded);  // a planar mesh in Dimension 3: measured as planar
+  const Mesh& mesh = flat.flat ? flat.mesh : loaded;
   // Without any metric (no file, no --hmax) the figures are Euclidean: lengths as they are,
   // quality in the identity metric.
   std::string used;
-  const std::vector<double> metric = load_metric(mesh, a.input, a.metric, std::isfinite(a.h) ? a.h : 1.0, log, &used);
+  std::vector<double> metric = load_metric(loaded, a.input, a.metric, std::isfinite(a.h) ? a.h : 1.0, log, &used);
+  if (flat.flat) metric = planar_block(metric);
   const bool euclidean = used.empty() && !std::isfinite(a.h);
   const std::string source = euclidean ? "none (Euclidean lengths and quality)" : used.empty() ? "--hmax " + std::to_string(a.h) : used;
   const bool volume = mesh.dim == 3 && mesh.n_tetrahedra() > 0;

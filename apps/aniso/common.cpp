@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -72,6 +73,58 @@ std::string sibling_sol_path(const std::string& mesh_path) {
   if (ext == ".mesh") return std::filesystem::path(p).replace_extension(".sol").string();
   if (ext == ".meshb") return std::filesystem::path(p).replace_extension(".solb").string();
   return "";
+}
+
+FlatMesh flatten_if_planar(const Mesh& mesh) {
+  FlatMesh f;
+  if (mesh.dim != 3 || mesh.n_tetrahedra() > 0 || mesh.n_triangles() == 0) return f;
+  const double z = mesh.point(0)[2];
+  for (Index v = 1; v < mesh.n_vertices(); ++v)
+    if (mesh.point(v)[2] != z) return f;
+  f.flat = true;
+  f.z = z;
+  f.mesh = mesh;
+  f.mesh.dim = 2;
+  f.mesh.xyz.clear();
+  for (Index v = 0; v < mesh.n_vertices(); ++v) f.mesh.xyz.insert(f.mesh.xyz.end(), mesh.point(v), mesh.point(v) + 2);
+  // seen from +z or from -z: the plane's triangles all turn one way; planar meshes turn
+  // counter-clockwise
+  const Index* t = &mesh.triangles[0];
+  const double* a = f.mesh.point(t[0]);
+  const double *b = f.mesh.point(t[1]), *c = f.mesh.point(t[2]);
+  f.flipped = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) < 0;
+  if (f.flipped)
+    for (Index k = 0; k < f.mesh.n_triangles(); ++k) std::swap(f.mesh.triangles[3 * k + 1], f.mesh.triangles[3 * k + 2]);
+  return f;
+}
+
+Mesh unflatten(const FlatMesh& f, const Mesh& planar) {
+  Mesh m = planar;
+  m.dim = 3;
+  m.xyz.clear();
+  for (Index v = 0; v < planar.n_vertices(); ++v) {
+    const double* p = planar.point(v);
+    m.xyz.insert(m.xyz.end(), {p[0], p[1], f.z});
+  }
+  if (f.flipped)
+    for (Index k = 0; k < m.n_triangles(); ++k) std::swap(m.triangles[3 * k + 1], m.triangles[3 * k + 2]);
+  return m;
+}
+
+std::vector<double> planar_block(const std::vector<double>& m6) {
+  std::vector<double> m3;
+  m3.reserve(m6.size() / 2);
+  for (size_t v = 0; v + 5 < m6.size(); v += 6) m3.insert(m3.end(), {m6[v], m6[v + 1], m6[v + 2]});
+  return m3;
+}
+
+std::vector<double> with_normal_size(const std::vector<double>& m3) {
+  // the 2x2 block, and along z (where the mesh has no extent) the larger of its diagonal entries
+  std::vector<double> m6;
+  m6.reserve(2 * m3.size());
+  for (size_t v = 0; v + 2 < m3.size(); v += 3)
+    m6.insert(m6.end(), {m3[v], m3[v + 1], m3[v + 2], 0.0, 0.0, std::max(m3[v], m3[v + 2])});
+  return m6;
 }
 
 }  // namespace aniso::cli
