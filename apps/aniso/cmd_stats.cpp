@@ -40,7 +40,9 @@ int run_stats(const StatsArgs& a) {
   const std::string source = euclidean ? "none (Euclidean lengths and quality)" : used.empty() ? "--hmax " + std::to_string(a.h) : used;
   const bool volume = mesh.dim == 3 && mesh.n_tetrahedra() > 0;
   if (!volume && mesh.dim != 2)
-    throw InputError(a.input, 0, "stats need a planar triangle mesh or a tetrahedral mesh");
+    throw InputError(a.input, 0, mesh.dim == 3 && mesh.n_triangles() > 0
+                                     ? "a surface mesh (triangles in space): stats measure planar triangle meshes and tetrahedral meshes"
+                                     : "stats need a planar triangle mesh or a tetrahedral mesh");
   // Both summaries first validate the mesh (check_mesh: exact orientation, at most two cells
   // per facet): an inverted, degenerate or non-manifold mesh is refused with exit 2.
   const MeshSummary s = summarize_with_metric(mesh, metric);

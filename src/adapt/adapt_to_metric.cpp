@@ -212,6 +212,14 @@ std::vector<double> qualities_in(const Mesh& mesh, const std::vector<double>& me
 
 }  // namespace
 
+/// Why a mesh is neither planar nor tetrahedral, in the user's terms.
+std::string not_adaptable(const Mesh& mesh) {
+  if (mesh.dim == 3 && mesh.n_triangles() > 0)
+    return "a surface mesh (triangles in space, not in one plane): surface adaptation is not in Aniso yet; "
+           "planar triangle meshes and tetrahedral meshes are";
+  return "not a planar triangle mesh nor a tetrahedral mesh";
+}
+
 template <int D>
 AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric, const std::string& metric_source,
                                     const AdaptToMetricOptions& opt) {
@@ -293,13 +301,13 @@ AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric
                                     const AdaptToMetricOptions& options) {
   if (mesh.dim == 3 && mesh.n_tetrahedra() > 0) return adapt_to_metric<3>(mesh, std::move(metric), metric_source, options);
   if (mesh.dim == 2 && mesh.n_tetrahedra() == 0) return adapt_to_metric<2>(mesh, std::move(metric), metric_source, options);
-  throw InputError(options.mesh_source, 0, "not a planar triangle mesh nor a tetrahedral mesh");
+  throw InputError(options.mesh_source, 0, not_adaptable(mesh));
 }
 
 MeshSummary summarize_with_metric(const Mesh& mesh, const std::vector<double>& metric) {
   if (mesh.dim == 3 && mesh.n_tetrahedra() > 0) return summarize_in<3>(mesh, metric);
   if (mesh.dim == 2) return summarize_in<2>(mesh, metric);
-  throw InputError("mesh", 0, "not a planar triangle mesh nor a tetrahedral mesh");
+  throw InputError("mesh", 0, not_adaptable(mesh));
 }
 
 std::vector<double> cell_qualities(const Mesh& mesh, const std::vector<double>& metric) {

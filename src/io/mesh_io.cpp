@@ -13,6 +13,7 @@
 #include "io/medit.hpp"
 #include "io/output.hpp"
 #include "io/reader.hpp"
+#include "io/stl.hpp"
 #include "io/temporaries.hpp"
 #include "io/vtu.hpp"
 
@@ -24,8 +25,9 @@ Mesh read_mesh(const std::string& path, std::vector<std::string>* warnings) {
   const std::string ext = io_detail::extension_of(path);
   if (ext == ".mesh" || ext == ".meshb") return read_medit_mesh(path, warnings);
   if (ext == ".msh") return is_freefem_msh(path) ? read_freefem_msh(path) : read_gmsh(path, warnings).mesh;
+  if (ext == ".stl") return read_stl(path);
   throw InputError(path, 0,
-                   "unknown mesh file extension '" + ext + "' (expected .mesh, .meshb or .msh)");
+                   "unknown mesh file extension '" + ext + "' (expected .mesh, .meshb, .msh or .stl)");
 }
 
 std::vector<VertexField> read_fields(const std::string& path, const Mesh& mesh,

@@ -185,5 +185,52 @@ TEST(FreeFemMsh, ReadsSavemeshOutputAndTellsItFromGmsh) {
   EXPECT_TRUE(has(input_error_of([&] { read_mesh(dir + "/short.msh"); }), "bad header"));
 }
 
+TEST(Stl, AsciiAndBinaryGiveOneMergedSurface) {
+  const std::string dir = testing::temp_dir("stl");
+  // a tetrahedron's four faces, each corner listed per face: 12 corners, 4 vertices
+  const double P[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const int F[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  std::string ascii = "solid tet\n";
+  for (const auto& f : F) {
+    ascii += " facet normal 0 0 0\n  outer loop\n";
+    for (int c : f) ascii += "   vertex " + std::to_string(P[c][0]) + " " + std::to_string(P[c][1]) + " " + std::to_string(P[c][2]) + "\n";
+    ascii += "  endloop\n endfacet\n";
+  }
+  ascii += "endsolid tet\n";
+  write_text(dir + "/a.stl", ascii);
+  std::string bin(80, 'x');
+  bin.replace(0, 5, "solid");  // binary files may start with "solid" too: the size tells them apart
+  const std::uint32_t n = 4;
+  bin.append(reinterpret_cast<const char*>(&n), 4);
+  for (const auto& f : F) {
+    const float normal[3] = {0, 0, 0};
+    bin.append(reinterpret_cast<const char*>(normal), 12);
+    for (int c : f)
+      for (int d = 0; d < 3; ++d) {
+        const float x = static_cast<float>(P[c][d]);
+        bin.append(reinterpret_cast<const char*>(&x), 4);
+      }
+    bin.append(2, '\0');
+  }
+  write_text(dir + "/b.stl", bin);
+  for (const char* name : {"/a.stl", "/b.stl"}) {
+    const Mesh m = read_mesh(dir + name);
+    EXPECT_EQ(m.dim, 3) << name;
+    EXPECT_EQ(m.n_vertices(), 4) << name;
+    ASSERT_EQ(m.n_triangles(), 4) << name;
+    for (int t = 0; t < 4; ++t)
+      for (int c = 0; c < 3; ++c)
+        for (int d = 0; d < 3; ++d) EXPECT_EQ(m.point(m.triangles[3 * t + c])[d], P[F[t][c]][d]) << name;
+    EXPECT_EQ(m.triangle_ref, (std::vector<int>(4, 1))) << name;
+  }
+  // errors name the file and the line
+  write_text(dir + "/bad.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nverte 0 1 0\n");
+  const std::string msg = input_error_of([&] { read_mesh(dir + "/bad.stl"); });
+  EXPECT_TRUE(has(msg, "bad.stl:6")) << msg;
+  EXPECT_TRUE(has(msg, "expected 'vertex'")) << msg;
+  write_text(dir + "/junk.stl", "hello");
+  EXPECT_TRUE(has(input_error_of([&] { read_mesh(dir + "/junk.stl"); }), "not an STL file"));
+}
+
 }  // namespace
 }  // namespace aniso
