@@ -44,6 +44,9 @@ Command add_hde(CLI::App& root);
 Command add_solve(CLI::App& root);
 Command add_compare(CLI::App& root);
 
+/// x as %g: how options and sizes are quoted back to the user.
+std::string number(double x);
+
 /// Prints a reader's warnings about `path`, naming the file once.
 void warn_about(const Log& log, const std::string& path, const std::vector<std::string>& warnings);
 

@@ -1,7 +1,5 @@
 // aniso adapt: metric-driven adaptation of a planar or tetrahedral mesh (MMG-compatible command line).
-#include <cctype>
 #include <cmath>
-#include <filesystem>
 #include <cstdio>
 #include <limits>
 
@@ -9,7 +7,6 @@
 
 #include "adapt/adapt_to_metric.hpp"
 #include "cli.hpp"
-#include "io/gmsh.hpp"
 #include "io/mesh_io.hpp"
 #include "io/svg.hpp"
 #include "io/vtu.hpp"
@@ -37,42 +34,20 @@ struct AdaptArgs {
   bool hgrad_given = false;  // --hgrad on the command line (else each path has its default)
 };
 
-std::string io_detail_extension(const std::string& path) {
-  const std::string ext = std::filesystem::path(path).extension().string();
-  std::string lower;
-  for (char c : ext) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return lower;
-}
-
-/// Writes the mesh, its metric (.sol beside it) and the optional pictures, all or nothing.
+/// Writes the mesh, its metric (inside a .msh, else the .sol beside it) and the optional
+/// pictures, all or nothing. A planar mesh that came in Dimension 3 (`flat`) goes back in it;
+/// qualities and pictures are the planar mesh's.
 void write_adapt_outputs(const AdaptArgs& a, const Mesh& mesh, const std::vector<double>& metric,
                          const FlatMesh* flat = nullptr) {
-  if (flat && flat->flat) {
-    // written back in the dimension it came in; qualities and pictures from the planar mesh
-    const Mesh space = unflatten(*flat, mesh);
-    const std::vector<double> m6 = with_normal_size(metric);
-    OutputBatch batch;
-    if (io_detail_extension(a.output) == ".msh")
-      write_gmsh(batch.add(a.output), space, {metric_field(m6, 3)}, 41, {"metric"});
-    else
-      write_mesh(batch.add(a.output), space);
-    const std::string sol = sibling_sol_path(a.output);
-    if (!sol.empty()) write_medit_sol(batch.add(sol), 3, {metric_field(m6, 3)});
-    if (!a.vtu.empty()) write_vtu(batch.add(a.vtu), space, {tensor_array("metric", m6, 3)},
-                                  {{"quality", 1, cell_qualities(mesh, metric)}});
-    if (!a.svg.empty()) write_svg(batch.add(a.svg), mesh, cell_qualities(mesh, metric), {});
-    batch.commit();
-    return;
-  }
-  const int dim = mesh.dim;
+  const bool lift = flat && flat->flat;
+  const Mesh out = lift ? unflatten(*flat, mesh) : mesh;
+  const std::vector<double> out_metric = lift ? with_normal_size(metric) : metric;
+  const int dim = out.dim;
   OutputBatch batch;
-  if (io_detail_extension(a.output) == ".msh")  // the metric goes inside, as $NodeData "metric"
-    write_gmsh(batch.add(a.output), mesh, {metric_field(metric, dim)}, 41, {"metric"});
-  else
-    write_mesh(batch.add(a.output), mesh);
+  write_mesh_with_metric(batch.add(a.output), out, out_metric);
   const std::string sol = sibling_sol_path(a.output);
-  if (!sol.empty()) write_medit_sol(batch.add(sol), dim, {metric_field(metric, dim)});
-  if (!a.vtu.empty()) write_vtu(batch.add(a.vtu), mesh, {tensor_array("metric", metric, dim)},
+  if (!sol.empty()) write_medit_sol(batch.add(sol), dim, {metric_field(out_metric, dim)});
+  if (!a.vtu.empty()) write_vtu(batch.add(a.vtu), out, {tensor_array("metric", out_metric, dim)},
                                 {{"quality", 1, cell_qualities(mesh, metric)}});
   if (!a.svg.empty()) write_svg(batch.add(a.svg), mesh, cell_qualities(mesh, metric), {});
   batch.commit();
@@ -140,12 +115,6 @@ int run_adapt_function(AdaptArgs& a) {
     return kUnmet;
   }
   return kDone;
-}
-
-std::string number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
 }
 
 /// MMG's -val: the parameters and their defaults.

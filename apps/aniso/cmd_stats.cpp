@@ -37,7 +37,7 @@ int run_stats(const StatsArgs& a) {
   std::vector<double> metric = load_metric(loaded, a.input, a.metric, std::isfinite(a.h) ? a.h : 1.0, log, &used);
   if (flat.flat) metric = planar_block(metric);
   const bool euclidean = used.empty() && !std::isfinite(a.h);
-  const std::string source = euclidean ? "none (Euclidean lengths and quality)" : used.empty() ? "--hmax " + std::to_string(a.h) : used;
+  const std::string source = euclidean ? "none (Euclidean lengths and quality)" : used.empty() ? "--hmax " + number(a.h) : used;
   const bool volume = mesh.dim == 3 && mesh.n_tetrahedra() > 0;
   if (!volume && mesh.dim != 2)
     throw InputError(a.input, 0, mesh.dim == 3 && mesh.n_triangles() > 0

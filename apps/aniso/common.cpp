@@ -9,6 +9,12 @@
 
 namespace aniso::cli {
 
+std::string number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
 void warn_about(const Log& log, const std::string& path, const std::vector<std::string>& warnings) {
   // the readers' warnings name the file (and line) already: not twice
   for (const auto& w : warnings) log.warn(w.rfind(path, 0) == 0 ? w : path + ": " + w);

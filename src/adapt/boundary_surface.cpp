@@ -183,13 +183,12 @@ Vec3 mirrored_normal(const VolumeMesh& m, Index a, Index u) {
 /// parabola). Without such neighbours, the mean normal of the faces on the edge: a chord's
 /// normal, with which a bent face reconstructed from ridges three cells apart sank 8e-3 below
 /// it.
-Vec3 edge_end_normal(const VolumeMesh& m, Index a, const Shell& sh, double cos_limit) {
+Vec3 edge_end_normal(const VolumeMesh& m, Index a, const Shell& sh, double cos_limit, Ball& ball) {
   if (is_surface_vertex(m, a)) return m.direction(a);
   const Vec3 faces = shell_boundary_normal(m, sh);
   int ref = kNoFacet;
   for (int k = 0; k < sh.size() && ref == kNoFacet; ++k)
     for (int e = 0; e < 2 && ref == kNoFacet; ++e) ref = m.fref[4 * sh.cells[k] + m.local_index(sh.cells[k], sh.ring_at(k + e))];
-  Ball ball;
   m.gather_ball(a, ball);
   Vec3 sum{{0, 0, 0}};
   for (int k = 0; k < ball.size(); ++k)
@@ -211,7 +210,7 @@ Vec3 edge_end_normal(const VolumeMesh& m, Index a, const Shell& sh, double cos_l
 
 /// The point at parameter s ∈ [0, 1] from a to b on the ridge curve through ridge edge ab (exactly
 /// a + s (b − a) when straight).
-Vec3 ridge_curve_point(const VolumeMesh& m, Index a, Index b, double s) {
+Vec3 ridge_curve_point(const VolumeMesh& m, Index a, Index b, double s, Ball& ball) {
   const Vec3 pa = m.point(a), pb = m.point(b);
   const Vec3 chord = pb - pa;
   const double len = norm(chord);
@@ -229,7 +228,6 @@ Vec3 ridge_curve_point(const VolumeMesh& m, Index a, Index b, double s) {
   // the next one is a corner too, the other end's tangent reflected about the chord.
   auto reflect = [&](const Vec3& t) { return 2.0 * dot(t, u) * u - t; };
   auto beyond = [&](Index x, Index from) {  // x's ridge neighbour other than `from`
-    Ball ball;
     m.gather_ball(x, ball);
     Index r[2];
     if (ridge_neighbours(m, x, ball, r) != 2) return kNone;
@@ -437,9 +435,9 @@ Vec3 BoundaryRules<3, 3>::split_point(const Shell& sh, const Vec3& pa, const Vec
   const double cos_limit = std::cos(opt_.angle_deg * 3.14159265358979323846 / 180.0);
   // the ends' directions: ridge tangents (a corner has none: the chord's) or surface normals
   auto ridge_dir = [&](Index v) { return is_ridge_vertex(m_, v) ? m_.direction(v) : unit(pb - pa); };
-  const Vec3 na = ridge ? ridge_dir(a) : edge_end_normal(m_, a, sh, cos_limit),
-             nb = ridge ? ridge_dir(b) : edge_end_normal(m_, b, sh, cos_limit);
-  const Vec3 x = ridge ? ridge_curve_point(m_, a, b, s) : surface_curve_point(pa, pb, na, nb, s);
+  const Vec3 na = ridge ? ridge_dir(a) : edge_end_normal(m_, a, sh, cos_limit, ball_),
+             nb = ridge ? ridge_dir(b) : edge_end_normal(m_, b, sh, cos_limit, ball_);
+  const Vec3 x = ridge ? ridge_curve_point(m_, a, b, s, ball_) : surface_curve_point(pa, pb, na, nb, s);
   // A smooth surface (end normals, or ridge tangents, within the ridge angle) is followed: the
   // sizes from --hausd make its chords short enough (metric/boundary_hausdorff.hpp); clamping the
   // bow there kept a coarse sphere's new vertices near its old flat faces (1.8e-2 off at
@@ -477,7 +475,7 @@ bool BoundaryRules<3, 3>::place(Index v, const Ball& ball, const Vec3& d, Vec3& 
     const Vec3 t = m_.direction(v);
     const double along = dot(d, t);
     const Index far = dot(m_.point(r[0]) - pv, t) * along > 0 ? r[0] : r[1];
-    x = ridge_curve_point(m_, v, far, std::min(0.45, std::fabs(along) / norm(m_.point(far) - pv)));
+    x = ridge_curve_point(m_, v, far, std::min(0.45, std::fabs(along) / norm(m_.point(far) - pv)), ball_);
     return true;
   }
   if (!is_surface_vertex(m_, v)) return false;

@@ -71,8 +71,8 @@ class BoundaryRules<3, 3> {
   void classify() { classify_boundary(m_, opt_); }
 
   /// On a ridge the ridge curve, on a smooth surface edge the PN curve of the surface (both the
-  /// chord when straight or planar), bowing out by at most hausd from the chord: a fold below
-  /// the ridge angle (or any fold under --no-angle) is rounded off only that much.
+  /// chord when straight or planar); only across a fold (ends turning by more than the ridge
+  /// angle: under --no-angle, or at a corner's edge) is the bow clamped to hausd.
   Vec3 split_point(const Shell& shell, const Vec3& pa, const Vec3& pb, double s) const;
   /// A ridge vertex collapses only along its ridge, onto a ridge neighbour; `other` is then its
   /// other ridge neighbour (the ridge edge to it is renamed).
@@ -94,7 +94,7 @@ class BoundaryRules<3, 3> {
  private:
   VolumeMesh& m_;
   BoundaryOptions opt_;
-  mutable Ball ball_;  // scratch
+  mutable Ball ball_;  // scratch of refresh, split_point and place (no allocation per call)
 };
 
 }  // namespace aniso

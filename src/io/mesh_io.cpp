@@ -59,6 +59,15 @@ void write_mesh(const std::string& path, const Mesh& mesh) {
                    "unknown output extension '" + ext + "' (expected .mesh, .meshb, .msh or .vtu)");
 }
 
+void write_mesh_with_metric(const std::string& path, const Mesh& mesh, const std::vector<double>& metric) {
+  if (io_detail::extension_of(path) != ".msh") return write_mesh(path, mesh);
+  VertexField f;
+  f.kind = VertexField::kTensor;
+  f.ncomp = field_components(VertexField::kTensor, mesh.dim);
+  f.values = metric;
+  write_gmsh(path, mesh, {f}, 41, {"metric"});
+}
+
 std::string default_metric_path(const std::string& mesh_path) {
   const std::string ext = io_detail::extension_of(mesh_path);
   if (ext != ".mesh" && ext != ".meshb" && ext != ".msh") return "";

@@ -30,6 +30,11 @@ std::vector<VertexField> read_fields(const std::string& path, const Mesh& mesh,
 /// .mesh / .meshb (Medit), .msh (Gmsh 4.1 ASCII) or .vtu (VTK, cell refs only).
 void write_mesh(const std::string& path, const Mesh& mesh);
 
+/// The same, with the vertex metric (stride sym_size(mesh.dim)) inside when the format holds one
+/// (.msh: a $NodeData "metric", which read_fields and `aniso adapt` read back); for the others
+/// the mesh alone, the metric going to the .sol beside it.
+void write_mesh_with_metric(const std::string& path, const Mesh& mesh, const std::vector<double>& metric);
+
 /// MMG's rule for the metric of `in.mesh` (or .meshb / .msh): `in.solb` if it exists, else
 /// `in.sol` if it exists, else "".
 std::string default_metric_path(const std::string& mesh_path);

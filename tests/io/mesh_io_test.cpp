@@ -26,6 +26,12 @@ std::vector<std::string> files_in(const std::string& dir) {
   return names;
 }
 
+/// The InputError message of reading a mesh file holding `text`.
+std::string read_error(const std::string& path, const std::string& text) {
+  write_text(path, text);
+  return input_error_of([&] { read_mesh(path); });
+}
+
 TEST(MeshIo, DispatchesByExtensionBothWays) {
   const std::string dir = testing::temp_dir("dispatch");
   const Mesh m = square_grid(3, 3);
@@ -177,12 +183,11 @@ TEST(FreeFemMsh, ReadsSavemeshOutputAndTellsItFromGmsh) {
   write_gmsh(dir + "/g.msh", m);
   EXPECT_EQ(read_mesh(dir + "/g.msh").triangles, m.triangles);
   // broken files name the file and the line
-  write_text(dir + "/bad.msh", "4 2 4\n0 0 1\n1 0 2\n1 1 2\n0 1 1\n1 2 9 0\n1 3 4 0\n1 2 1\n2 3 2\n3 4 3\n4 1 4\n");
-  const std::string msg = input_error_of([&] { read_mesh(dir + "/bad.msh"); });
+  const std::string msg =
+      read_error(dir + "/bad.msh", "4 2 4\n0 0 1\n1 0 2\n1 1 2\n0 1 1\n1 2 9 0\n1 3 4 0\n1 2 1\n2 3 2\n3 4 3\n4 1 4\n");
   EXPECT_TRUE(has(msg, "bad.msh:6")) << msg;
   EXPECT_TRUE(has(msg, "9 is not a vertex")) << msg;
-  write_text(dir + "/short.msh", "400 200 4\n0 0 1\n");
-  EXPECT_TRUE(has(input_error_of([&] { read_mesh(dir + "/short.msh"); }), "bad header"));
+  EXPECT_TRUE(has(read_error(dir + "/short.msh", "400 200 4\n0 0 1\n"), "bad header"));
 }
 
 TEST(Stl, AsciiAndBinaryGiveOneMergedSurface) {
@@ -224,12 +229,11 @@ TEST(Stl, AsciiAndBinaryGiveOneMergedSurface) {
     EXPECT_EQ(m.triangle_ref, (std::vector<int>(4, 1))) << name;
   }
   // errors name the file and the line
-  write_text(dir + "/bad.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nverte 0 1 0\n");
-  const std::string msg = input_error_of([&] { read_mesh(dir + "/bad.stl"); });
+  const std::string msg =
+      read_error(dir + "/bad.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nverte 0 1 0\n");
   EXPECT_TRUE(has(msg, "bad.stl:6")) << msg;
   EXPECT_TRUE(has(msg, "expected 'vertex'")) << msg;
-  write_text(dir + "/junk.stl", "hello");
-  EXPECT_TRUE(has(input_error_of([&] { read_mesh(dir + "/junk.stl"); }), "not an STL file"));
+  EXPECT_TRUE(has(read_error(dir + "/junk.stl", "hello"), "not an STL file"));
 }
 
 }  // namespace
