@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "adapt/adapt_surface.hpp"
 #include "adapt/adapt_to_metric.hpp"
 #include "cli.hpp"
 #include "io/mesh_io.hpp"
@@ -32,7 +33,68 @@ struct AdaptArgs {
   bool defaults = false;         // --defaults: print the parameters' defaults (MMG's -val)
   bool noinsert = false, noswap = false, nomove = false, nosurf = false;
   bool hgrad_given = false;  // --hgrad on the command line (else each path has its default)
+  std::string surface;       // --surface: the exact geometry of a surface mesh (implicit F = 0)
+  double hausd_rel = 1e-3;   // --hausd-rel: a surface's bound relative to its bounding-box diagonal
+  bool hausd_given = false;
 };
+
+/// aniso adapt SURFACE.mesh --surface F: a surface mesh to its curvature metric (adapt_surface.hpp).
+int run_adapt_surface(AdaptArgs& a, const Mesh& in) {
+  Stopwatch total;
+  SurfaceAdaptOptions so;
+  so.surface = a.surface;
+  so.hausd = a.hausd_given ? a.opt.hausd : 0;
+  so.hausd_rel = a.hausd_rel;
+  so.hmin = a.opt.hmin;
+  so.hmax = a.opt.hmax;
+  so.iso = a.h.iso;  // --iso: with --function the Hessian's, on a surface the curvature's
+  so.angle_deg = a.opt.angle_deg;
+  so.split_length = a.opt.split_length;
+  so.detect_angles = !a.no_angle;
+  so.check_each_phase = a.check;
+  so.mesh_source = a.input;
+  so.log = a.opt.log;
+  if (!a.metric.empty() || a.hsiz > 0 || a.optim || !a.svg.empty())
+    throw InputError(a.input, 0, "a surface mesh is adapted to its curvature metric: --metric, --hsiz, --optim and --svg are not for surfaces yet");
+  SurfaceAdaptResult r = adapt_surface(in, so);
+  OutputBatch batch;
+  write_mesh_with_metric(batch.add(a.output), r.mesh, r.metric);
+  const std::string sol = sibling_sol_path(a.output);
+  if (!sol.empty()) write_medit_sol(batch.add(sol), 3, {metric_field(r.metric, 3)});
+  if (!a.vtu.empty()) write_vtu(batch.add(a.vtu), r.mesh, {tensor_array("metric", r.metric, 3)}, {});
+  batch.commit();
+  const SurfaceDistance& d = r.after_distance;
+  if (a.json) {
+    nlohmann::json j;
+    j["input"] = a.input;
+    j["output"] = a.output;
+    j["surface"] = a.surface;
+    j["hausd"] = r.hausd;
+    j["before"] = summary_json(r.before);
+    j["after"] = summary_json(r.after);
+    j["distance"] = {{"to_surface_max", d.to_surface_max}, {"to_surface_mean", d.to_surface_mean},
+                     {"to_mesh_max", d.to_mesh_max}, {"hausdorff", d.hausdorff()},
+                     {"normal_angle_max_deg", d.normal_angle_max_deg}};
+    j["passes"] = r.engine.passes;
+    j["converged"] = r.engine.converged;
+    j["seconds_total"] = total.seconds();
+    j["targets_met"] = r.unmet.empty();
+    if (!r.unmet.empty()) j["unmet"] = r.unmet;
+    std::printf("%s\n", j.dump().c_str());
+  } else if (a.verbose >= 1) {
+    std::printf("surface  %s, Hausdorff bound %.3g%s\n%s%s", a.surface.c_str(), r.hausd,
+                a.hausd_given ? "" : " (--hausd-rel times the bounding-box diagonal)", r.before.text("input " + a.input).c_str(),
+                r.after.text("output " + a.output).c_str());
+    std::printf("  distance     to the surface max %.3g mean %.3g, surface to mesh max %.3g; normals within %.1f deg\n",
+                d.to_surface_max, d.to_surface_mean, d.to_mesh_max, d.normal_angle_max_deg);
+    std::printf("  time         %.3fs (%d passes)\n", total.seconds(), r.engine.passes);
+  }
+  if (!r.unmet.empty()) {
+    std::fprintf(stderr, "aniso: targets not fully met: %s\n", r.unmet.c_str());
+    return kUnmet;
+  }
+  return kDone;
+}
 
 /// Writes the mesh, its metric (inside a .msh, else the .sol beside it) and the optional
 /// pictures, all or nothing. A planar mesh that came in Dimension 3 (`flat`) goes back in it;
@@ -181,6 +243,11 @@ int run_adapt(AdaptArgs& a) {
   const Mesh loaded = load_mesh(a.input, a.opt.log);
   // a planar mesh written in Dimension 3 (z = c everywhere) is adapted as the planar mesh it is
   const FlatMesh flat = flatten_if_planar(loaded);
+  if (loaded.dim == 3 && loaded.n_tetrahedra() == 0 && loaded.n_triangles() > 0 && !flat.flat) {
+    for (const std::string& out : {a.output, sibling_sol_path(a.output), a.vtu})
+      if (!out.empty()) check_output_is_not_input(out, a.input);
+    return run_adapt_surface(a, loaded);
+  }
   const Mesh& in = flat.flat ? flat.mesh : loaded;
   std::string metric_source, metric_path;
   std::vector<double> metric = run_metric(a, flat.flat && !a.optim ? loaded : in, &metric_source, &metric_path);
@@ -241,7 +308,10 @@ Command add_adapt(CLI::App& root) {
   app->add_option("--hmax", args->opt.hmax, "largest size (also the size when no metric is given)");
   app->add_option("--hgrad", args->opt.hgrad, "gradation (default 1.3; with --function 1.5; -1: off)")
       ->each([args](const std::string&) { args->hgrad_given = true; });
-  app->add_option("--hausd", args->opt.hausd, "max distance a boundary may move (default 0.01)");
+  app->add_option("--hausd", args->opt.hausd, "max distance a boundary (a surface) may move (default 0.01; surfaces: --hausd-rel)")
+      ->each([args](const std::string&) { args->hausd_given = true; });
+  app->add_option("--hausd-rel", args->hausd_rel, "surfaces: the bound relative to the bounding-box diagonal (default 1e-3)");
+  app->add_option("--surface", args->surface, "surfaces: the exact geometry as an implicit F(x, y, z) (the surface F = 0)");
   app->add_option("--aspect-max", args->opt.max_aspect, "largest aspect ratio of the metric");
   auto* angle = app->add_option("--angle", args->opt.angle_deg, "ridge angle in degrees (default 45)");
   app->add_flag("--no-angle", args->no_angle, "no angle detection: only the file's corners")->excludes(angle);

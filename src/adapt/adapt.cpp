@@ -8,13 +8,13 @@
 
 namespace aniso {
 
-template <int D>
-AdaptOptions<D> driver_options(const BoundaryOptions& boundary, const Log& log, bool check) {
-  AdaptOptions<D> ao;
+template <int D, int A>
+AdaptOptions<D, A> driver_options(const BoundaryOptions& boundary, const Log& log, bool check) {
+  AdaptOptions<D, A> ao;
   ao.engine.boundary = boundary;
   ao.log = log;
   if (check)
-    ao.after_phase = [](const SimplexMesh<D, D>& m, const char* phase) {
+    ao.after_phase = [](const SimplexMesh<D, A>& m, const char* phase) {
       const MeshCheck c = check_mesh(m.to_mesh());
       ANISO_CHECK(c.ok(), std::string("check_mesh after ") + phase + ": " + c.summary());
     };
@@ -23,8 +23,10 @@ AdaptOptions<D> driver_options(const BoundaryOptions& boundary, const Log& log, 
 
 template AdaptOptions<2> driver_options<2>(const BoundaryOptions&, const Log&, bool);
 template AdaptOptions<3> driver_options<3>(const BoundaryOptions&, const Log&, bool);
+template AdaptOptions<2, 3> driver_options<2, 3>(const BoundaryOptions&, const Log&, bool);
 template AdaptResult adapt<2, MetricModel<2>>(SimplexMesh<2, 2>&, MetricModel<2>&, const AdaptOptions<2>&);
 template AdaptResult adapt<2, EmbeddingModel<2>>(SimplexMesh<2, 2>&, EmbeddingModel<2>&, const AdaptOptions<2>&);
 template AdaptResult adapt<3, MetricModel<3>>(SimplexMesh<3, 3>&, MetricModel<3>&, const AdaptOptions<3>&);
+template AdaptResult adapt<2, MetricModel<2, 3>>(SimplexMesh<2, 3>&, MetricModel<2, 3>&, const AdaptOptions<2, 3>&);
 
 }  // namespace aniso

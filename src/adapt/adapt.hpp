@@ -20,8 +20,9 @@
 namespace aniso {
 
 /// The driver's options. Defaults that differ by dimension were tuned per dimension on the
-/// reference protocol (bench/RESULTS.md); every phase exists in both.
-template <int D>
+/// reference protocol (bench/RESULTS.md); every phase exists in both. A is the ambient
+/// dimension of the mesh (3 for a surface).
+template <int D, int A = D>
 struct AdaptOptions {
   EngineOptions<D> engine;
   int max_passes = D == 2 ? 60 : 40;  ///< refine passes before giving up
@@ -86,7 +87,7 @@ struct AdaptOptions {
   bool insert = true, swap = true, move = true;
 
   /// Called after every phase with its name (tests pass check_mesh here).
-  std::function<void(const SimplexMesh<D, D>&, const char* phase)> after_phase;
+  std::function<void(const SimplexMesh<D, A>&, const char* phase)> after_phase;
   Log log;
 };
 
@@ -99,12 +100,12 @@ struct AdaptResult {
 
 /// Driver options from the user-facing ones; with `check`, check_mesh runs after every phase and
 /// a broken mesh is an internal error naming the phase.
-template <int D>
-AdaptOptions<D> driver_options(const BoundaryOptions& boundary, const Log& log, bool check);
+template <int D, int A = D>
+AdaptOptions<D, A> driver_options(const BoundaryOptions& boundary, const Log& log, bool check);
 
 /// Adapts `mesh` to `model` in place (boundary classified first). Instantiated for
-/// MetricModel<2>, EmbeddingModel<2> and MetricModel<3>.
+/// MetricModel<2>, EmbeddingModel<2>, MetricModel<3> and MetricModel<2, 3> (surfaces).
 template <int D, class Model>
-AdaptResult adapt(SimplexMesh<D, D>& mesh, Model& model, const AdaptOptions<D>& options);
+AdaptResult adapt(SimplexMesh<D, Model::kAmbient>& mesh, Model& model, const AdaptOptions<D, Model::kAmbient>& options);
 
 }  // namespace aniso

@@ -14,17 +14,47 @@
 ///                                curve, plane, patch or ridge), false when it cannot
 ///   move_directions(v, m, dirs)  unit directions a boundary vertex may be searched along
 ///   refresh(v)                   recomputes v's stored direction after it moved or appeared
+/// and, for the vertices off the boundary (the interior of a planar or volume mesh: straight
+/// lines; the whole of a surface: its geometry),
+///   interior_point(a, b, s)      the point at s ∈ [0, 1] between a and b
+///   place_interior(v, d, &x)     where v goes when moved by d
+///   interior_directions(v, m, dirs)  the directions of the compass search at v (metric m)
+#include <algorithm>
+
 #include "adapt/simplex_mesh.hpp"
 #include "core/types.hpp"
 #include "core/vec.hpp"
 
 namespace aniso {
 
+/// The exact geometry of a surface, when the user gives it (an implicit F = 0: surface_geometry.hpp).
+class SurfaceGeometry {
+ public:
+  virtual ~SurfaceGeometry() = default;
+  /// The point of the surface nearest x, for an x near it (a split point, a moved vertex).
+  virtual Vec3 project(const Vec3& x) const = 0;
+  /// The unit normal at a point x of the surface.
+  virtual Vec3 normal(const Vec3& x) const = 0;
+};
+
 struct BoundaryOptions {
   double angle_deg = 45.0;    ///< ridge angle: a turn (or fold) larger than this makes a corner (ridge)
   bool detect_angles = true;  ///< false: only ref changes and the file's corners and features count
   double hausd = 0.01;        ///< max distance a curved boundary may move (mesh units)
+  /// A surface mesh's exact geometry (not owned), or null: new and moved vertices are projected
+  /// onto it.
+  const SurfaceGeometry* surface = nullptr;
 };
+
+/// Distance from point p to the segment [a, b].
+template <int A>
+double distance_to_segment(const Vec<A>& p, const Vec<A>& a, const Vec<A>& b) {
+  const Vec<A> ab = b - a;
+  const double l2 = dot(ab, ab);
+  double s = l2 > 0 ? dot(p - a, ab) / l2 : 0.0;
+  s = std::clamp(s, 0.0, 1.0);
+  return norm(p - (a + s * ab));
+}
 
 /// True when v may never move nor disappear.
 template <int D, int A>

@@ -1,6 +1,7 @@
 #pragma once
-/// The boundary of a planar mesh: curves made of boundary facets (edges of the domain's
-/// boundary and of interfaces), and where vertices on them may go.
+/// The boundary of a triangle mesh, in the plane (A = 2) or on a surface in space (A = 3):
+/// curves made of boundary facets (edges of the domain's boundary and of interfaces; on a
+/// surface also its ridges), and where vertices on them may go.
 ///
 /// A vertex is a *corner* (never moved or removed) when the file says so, when it is required,
 /// when it does not have exactly two boundary neighbours, when its two boundary edges have
@@ -11,19 +12,27 @@
 /// through a and b, with tangents from the neighbouring boundary vertices (Bessel tangents).
 /// When both tangents are parallel to the chord the edge is straight and the point is taken on
 /// the chord itself, so straight boundary segments stay exactly straight.
+///
+/// A surface (A = 3) is classified first: an edge between two triangles becomes a ridge — a
+/// boundary facet on both sides, so that every rule above holds for it — when their refs differ
+/// or when the surface folds there by more than the ridge angle. Off the curves, vertices lie
+/// on the surface: on its exact geometry when the options give one (BoundaryOptions::surface:
+/// every new or moved vertex projected onto it), else on the triangles they were on.
 #include "adapt/boundary.hpp"
 #include "adapt/shell.hpp"
 #include "core/vec.hpp"
 
 namespace aniso {
 
-template <>
-class BoundaryRules<2, 2> {
+template <int A>
+class BoundaryRules<2, A> {
  public:
-  BoundaryRules(PlanarMesh& mesh, const BoundaryOptions& options) : m_(mesh), opt_(options) {}
+  using Point = Vec<A>;
+  BoundaryRules(SimplexMesh<2, A>& mesh, const BoundaryOptions& options) : m_(mesh), opt_(options) {}
   const BoundaryOptions& options() const { return opt_; }
 
   /// Tags corners (kTagCorner) as described above; endpoints of required edges get kTagRequired.
+  /// On a surface, makes the ridges first.
   void classify();
 
   /// The distinct boundary neighbours of v (at most `cap`) and the refs of the edges to them.
@@ -33,13 +42,15 @@ class BoundaryRules<2, 2> {
   bool curve_neighbours(Index v, Index& u, Index& w) const;
   /// Unit tangent of the boundary curve at v, oriented towards `toward` (one of v's boundary
   /// neighbours); at a corner, the chord direction (v -> toward).
-  Vec2 tangent(Index v, Index toward) const;
+  Point tangent(Index v, Index toward) const;
   /// The point at parameter s ∈ [0, 1] from a to b on the reconstructed curve of boundary edge
   /// ab; `straight` (optional) tells whether the chord was used.
-  Vec2 curve_point(Index a, Index b, double s, bool* straight = nullptr) const;
+  Point curve_point(Index a, Index b, double s, bool* straight = nullptr) const;
 
-  Vec2 split_point(const Shell& shell, const Vec2&, const Vec2&, double s) const {
-    return curve_point(shell.a, shell.b, s);
+  /// The curve's point; on a surface with a geometry, projected onto it (an open surface's
+  /// border and a ridge lie on the surface too).
+  Point split_point(const Shell& shell, const Point&, const Point&, double s) const {
+    return on_surface(curve_point(shell.a, shell.b, s));
   }
   bool feature_allows_collapse(Index, Index, const Ball&, Index& other) const {
     other = kNone;
@@ -48,18 +59,34 @@ class BoundaryRules<2, 2> {
   bool feature_allows_merge(Index, Index) const { return true; }
   /// A boundary vertex slides along its curve by the tangential part of d, towards the
   /// neighbour on that side (at most 0.45 of the way: it never reaches it).
-  bool place(Index v, const Ball& ball, const Vec2& d, Vec2& x) const;
+  bool place(Index v, const Ball& ball, const Point& d, Point& x) const;
   /// The curve's tangent at v.
-  int move_directions(Index v, const Sym2& metric, Vec2* dirs) const;
+  int move_directions(Index v, const Sym<A>& metric, Point* dirs) const;
   void refresh(Index) {}
 
+  /// In the plane the straight point; on a surface with a geometry, projected onto it.
+  Point interior_point(const Point& a, const Point& b, double s) const { return on_surface(a + s * (b - a)); }
+  /// x itself, or on a surface with a geometry its projection.
+  Point on_surface(const Point& x) const {
+    if constexpr (A == 3) return opt_.surface ? opt_.surface->project(x) : x;
+    else return x;
+  }
+  bool place_interior(Index v, const Point& d, Point& x) const {
+    x = interior_point(m_.point(v), m_.point(v) + d, 1.0);
+    return true;
+  }
+  /// In the plane four directions 45° apart; on a surface the metric's principal axes in the
+  /// tangent plane and their diagonals.
+  int interior_directions(Index v, const Sym<A>& metric, Point* dirs) const;
+  /// A surface's unit normal at v: the geometry's, else the area-weighted normal of v's triangles.
+  Vec3 surface_normal(Index v) const;
+
  private:
-  PlanarMesh& m_;
+  void make_ridges();
+
+  SimplexMesh<2, A>& m_;
   BoundaryOptions opt_;
   mutable Ball ball_;  // scratch of boundary_neighbours
 };
-
-/// Distance from point p to the segment [a, b].
-double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b);
 
 }  // namespace aniso

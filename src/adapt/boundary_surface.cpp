@@ -503,4 +503,10 @@ int BoundaryRules<3, 3>::move_directions(Index v, const Sym3& metric, Vec3* dirs
 
 void BoundaryRules<3, 3>::refresh(Index v) { update_surface_vertex(m_, v, ball_); }
 
+int BoundaryRules<3, 3>::interior_directions(Index, const Sym3& metric, Vec3* dirs) const {
+  const SymEigen<3> e = sym_eigen(metric);
+  for (int i = 0; i < 3; ++i) dirs[i] = (1.0 / std::sqrt(e.values[i])) * e.vectors[i];
+  return 3;
+}
+
 }  // namespace aniso

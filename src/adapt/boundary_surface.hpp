@@ -91,6 +91,14 @@ class BoundaryRules<3, 3> {
   /// vertex v from the faces and ridge edges around it.
   void refresh(Index v);
 
+  /// Inside the volume: straight lines, the metric's principal axes.
+  Vec3 interior_point(const Vec3& a, const Vec3& b, double s) const { return a + s * (b - a); }
+  bool place_interior(Index v, const Vec3& d, Vec3& x) const {
+    x = m_.point(v) + d;
+    return true;
+  }
+  int interior_directions(Index v, const Sym3& metric, Vec3* dirs) const;
+
  private:
   VolumeMesh& m_;
   BoundaryOptions opt_;

@@ -153,11 +153,11 @@ bool Engine<D, Model>::stays_within_hausd(CavityT& cav) const {
       if (i == cav.ball.local[k] || (lw >= 0 && i != lw) || !m.is_boundary_facet(s)) continue;
       Position f[D];
       for (int j = 0; j < D; ++j) f[j] = m.point(m.facet_vertex(s, j));
-      if (facet_contains(f, pw)) continue;  // w in the facet's own line or plane: nothing moves
+      if (FacetGeometry<D, A>::contains(f, pw)) continue;  // w in the facet's own line or plane: nothing moves
       cav.curved = true;
       for (int j = 0; j < D; ++j)
         if (m.facet_vertex(s, j) == cav.v) f[j] = pw;
-      d = std::min(d, facet_distance(pv, f));
+      d = std::min(d, FacetGeometry<D, A>::distance(pv, f));
     }
   }
   return !cav.curved || d <= opt_.boundary.hausd;
@@ -214,7 +214,7 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_merge(Index v, In
         if (i == ball.local[k] || !m.is_boundary_facet(slot)) continue;
         Position f[D];
         for (int j = 0; j < D; ++j) f[j] = m.point(m.facet_vertex(slot, j));
-        if (!facet_contains(f, x)) return cav.conclude(OpResult::kRejectedBoundary);
+        if (!FacetGeometry<D, A>::contains(f, x)) return cav.conclude(OpResult::kRejectedBoundary);
       }
     }
   }

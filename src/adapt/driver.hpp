@@ -340,7 +340,7 @@ long optimize_worst(Engine& eng, double below, OpCounts& counts, Buf& buf) {
 }  // namespace phases
 
 template <int D, class Model>
-AdaptResult adapt(SimplexMesh<D, D>& mesh, Model& model, const AdaptOptions<D>& opt) {
+AdaptResult adapt(SimplexMesh<D, Model::kAmbient>& mesh, Model& model, const AdaptOptions<D, Model::kAmbient>& opt) {
   AdaptResult res;
   Engine<D, Model> eng(mesh, model, opt.engine);
   eng.boundary().classify();

@@ -217,13 +217,9 @@ class Engine {
   }
   /// The smoothing target of the vertex gather_move gathered, at pv.
   bool smoothing_target(SmoothGoal goal, const Point& pv, Position& target) const;
-  /// Where v goes when moved by d: v + d inside, the boundary policy's point on the boundary.
+  /// Where v goes when moved by d: the boundary policy's point (inside: v + d, or on a surface).
   bool place(Index v, const Ball& ball, const Position& d, Position& x) const {
-    if (!on_boundary(v)) {
-      x = mesh_.point(v) + d;
-      return true;
-    }
-    return rules_.place(v, ball, d, x);
+    return on_boundary(v) ? rules_.place(v, ball, d, x) : rules_.place_interior(v, d, x);
   }
   CavityT& evaluate_swap_2d(Index a, Index b, double gain, bool for_length, CavityT& cav);
   CavityT& evaluate_swap_3d(Index a, Index b, double gain, bool for_length, CavityT& cav);

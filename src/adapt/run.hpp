@@ -19,8 +19,8 @@ struct EngineRun {
 
 /// Gives every vertex v of `work` its model point init(v, x), adapts, summarises, compacts.
 template <int D, class Model, class Init>
-EngineRun run_engine(SimplexMesh<D, D>& work, Model& model, Init init, const AdaptOptions<D>& options,
-                     bool summarize_before) {
+EngineRun run_engine(SimplexMesh<D, Model::kAmbient>& work, Model& model, Init init,
+                     const AdaptOptions<D, Model::kAmbient>& options, bool summarize_before) {
   EngineRun run;
   for (Index v = 0; v < work.vertex_capacity(); ++v)
     if (work.alive_vertex(v)) model.store(v, init(v, work.point(v)));

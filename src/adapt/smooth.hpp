@@ -202,25 +202,11 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_optimize(Index v,
   Position dir[8];
   int nd = 0;
   const auto metric = model_.local_metric(p0);
-  if (on_boundary(v)) {
-    Position raw[3];
-    const int n = rules_.move_directions(v, metric, raw);
-    for (int i = 0; i < n; ++i) {
-      const double l = model_.local_length(p0, raw[i]);
-      if (l > 0) dir[nd++] = (1.0 / l) * raw[i];
-    }
-  } else if constexpr (D == 2) {
-    for (int k = 0; k < 4; ++k) {
-      const double a = k * 0.7853981633974483;
-      const Position d{{std::cos(a), std::sin(a)}};
-      dir[nd++] = (1.0 / model_.local_length(p0, d)) * d;
-    }
-  } else {
-    const SymEigen<A> e = sym_eigen(metric);
-    for (int i = 0; i < A; ++i) {
-      const Position d = (1.0 / std::sqrt(e.values[i])) * e.vectors[i];
-      dir[nd++] = (1.0 / model_.local_length(p0, d)) * d;
-    }
+  Position raw[4];
+  const int n = on_boundary(v) ? rules_.move_directions(v, metric, raw) : rules_.interior_directions(v, metric, raw);
+  for (int i = 0; i < n; ++i) {
+    const double l = model_.local_length(p0, raw[i]);
+    if (l > 0) dir[nd++] = (1.0 / l) * raw[i];
   }
   if (nd == 0) return cav.conclude(OpResult::kRejectedBoundary);
   constexpr double kNo = -1e300;

@@ -64,9 +64,14 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_swap_2d(Index a, 
   if (m.cell(t)[(lc + 1) % 3] != a) std::swap(a, b);
   // gather and evaluate: the quad c-a-d-b must be convex at a and b
   const Point pa = point(a), pb = point(b), pc = point(c), pd = point(d);
-  const double* xc = pc.x.v.data();
-  if (orient2d(xc, pa.x.v.data(), pd.x.v.data()) <= 0 || orient2d(xc, pd.x.v.data(), pb.x.v.data()) <= 0)
-    return cav.conclude(OpResult::kRejectedInverted);
+  // (in the plane: both new triangles positive; on a surface: neither folds against the old)
+  {
+    const double* cad_x[3] = {pc.x.v.data(), pa.x.v.data(), pd.x.v.data()};
+    const double* cdb_x[3] = {pc.x.v.data(), pd.x.v.data(), pb.x.v.data()};
+    const double* cab_x[3] = {pc.x.v.data(), pa.x.v.data(), pb.x.v.data()};
+    const double* dba_x[3] = {pd.x.v.data(), pb.x.v.data(), pa.x.v.data()};
+    if (!Validity::valid(cad_x, cab_x) || !Validity::valid(cdb_x, dba_x)) return cav.conclude(OpResult::kRejectedInverted);
+  }
   // With the quad strictly convex, cd cannot already be an edge: it would cross ab.
   const Point* cab[3] = {&pc, &pa, &pb};
   const Point* dba[3] = {&pd, &pb, &pa};
@@ -78,10 +83,12 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_swap_2d(Index a, 
   if (for_length) {
     if (!(q_new >= std::max(opt_.quality_floor, gain * q_old))) return cav.conclude(OpResult::kRejectedQuality);
     if (l_new > opt_.split_length || l_new < opt_.collapse_length) return cav.conclude(OpResult::kRejectedLength);
-  } else if (opt_.delaunay_swap) {
-    const Sym2 M = 0.25 * (model_.local_metric(pa) + model_.local_metric(pb) + model_.local_metric(pc) + model_.local_metric(pd));
-    // triangles (b, c, a) = xyz and (a, d, b) = zwx: the edge xz is ba
-    if (!delaunay_prefers_swap(pb.x, pc.x, pa.x, pd.x, M)) return cav.conclude(OpResult::kRejectedLength);
+  } else if (A == 2 && opt_.delaunay_swap) {  // (a planar criterion: surfaces swap by quality)
+    if constexpr (A == 2) {
+      const Sym2 M = 0.25 * (model_.local_metric(pa) + model_.local_metric(pb) + model_.local_metric(pc) + model_.local_metric(pd));
+      // triangles (b, c, a) = xyz and (a, d, b) = zwx: the edge xz is ba
+      if (!delaunay_prefers_swap(pb.x, pc.x, pa.x, pd.x, M)) return cav.conclude(OpResult::kRejectedLength);
+    }
     if (q_new < opt_.quality_floor && q_new < q_old) return cav.conclude(OpResult::kRejectedQuality);
   } else if (!(q_new > gain * q_old)) {
     return cav.conclude(OpResult::kRejectedQuality);

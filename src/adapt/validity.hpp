@@ -7,8 +7,7 @@
 ///   - on a surface (2, 3): the new triangle is not degenerate and its normal stays within
 ///     kMaxNormalTurn of the normal of the triangle it replaces, so that no operation folds the
 ///     surface over itself.
-/// And the two facet predicates the boundary rules share: whether a point lies in a boundary
-/// facet's line or plane exactly, and its distance to the facet.
+/// And the two facet predicates the boundary rules share (FacetGeometry).
 #include <cmath>
 
 #include "adapt/boundary_curve.hpp"
@@ -46,14 +45,35 @@ struct CellValidity<2, 3> {
   }
 };
 
-/// True when q lies exactly on the line (D = 2) or plane (D = 3) of the facet f[0..D−1].
-inline bool facet_contains(const Vec2* f, const Vec2& q) { return orient2d(f[0].v.data(), f[1].v.data(), q.v.data()) == 0; }
-inline bool facet_contains(const Vec3* f, const Vec3& q) {
-  return coplanar(f[0].v.data(), f[1].v.data(), f[2].v.data(), q.v.data());
-}
+/// The two facet predicates of the boundary rules, FacetGeometry<D, A>: whether q lies exactly
+/// in the line (D = 2) or plane (D = 3) of the facet f[0..D−1], and the distance from p to the
+/// facet (a segment, a triangle).
+template <int D, int A>
+struct FacetGeometry;
 
-/// Distance from p to the facet f[0..D−1] (a segment, a triangle).
-inline double facet_distance(const Vec2& p, const Vec2* f) { return distance_to_segment(p, f[0], f[1]); }
-inline double facet_distance(const Vec3& p, const Vec3* f) { return point_triangle_distance(p, f[0], f[1], f[2]); }
+template <int A>
+struct FacetGeometry<2, A> {
+  /// Collinear, exactly: in the plane by orient2d, in space when the three coordinate planes'
+  /// projections all are.
+  static bool contains(const Vec<A>* f, const Vec<A>& q) {
+    if constexpr (A == 2) {
+      return orient2d(f[0].v.data(), f[1].v.data(), q.v.data()) == 0;
+    } else {
+      for (int k = 0; k < 3; ++k) {
+        const int i = k, j = (k + 1) % 3;
+        const double a[2] = {f[0][i], f[0][j]}, b[2] = {f[1][i], f[1][j]}, c[2] = {q[i], q[j]};
+        if (orient2d(a, b, c) != 0) return false;
+      }
+      return true;
+    }
+  }
+  static double distance(const Vec<A>& p, const Vec<A>* f) { return distance_to_segment(p, f[0], f[1]); }
+};
+
+template <>
+struct FacetGeometry<3, 3> {
+  static bool contains(const Vec3* f, const Vec3& q) { return coplanar(f[0].v.data(), f[1].v.data(), f[2].v.data(), q.v.data()); }
+  static double distance(const Vec3& p, const Vec3* f) { return point_triangle_distance(p, f[0], f[1], f[2]); }
+};
 
 }  // namespace aniso

@@ -107,4 +107,21 @@ inline Vec3 regular_apex(const Sym3& m, const Vec3* x) {
   return g + (std::sqrt(2.0 / 3.0) * side / std::sqrt(nn)) * mn;
 }
 
+/// The apex making (x0, x1, apex) the regular triangle of a surface in the 3D metric m, in the
+/// plane of x0, x1 and `toward`, on toward's side of the line x0x1 (the 2D apex in the frame of
+/// that plane, with the metric read in it).
+inline Vec3 regular_apex_in_plane(const Sym3& m, const Vec3& x0, const Vec3& x1, const Vec3& toward) {
+  const Vec3 e = x1 - x0;
+  const double len = norm(e);
+  const Vec3 e1 = (1.0 / len) * e;
+  Vec3 e2 = (toward - x0) - dot(toward - x0, e1) * e1;
+  const double n2 = norm(e2);
+  if (!(len > 0) || !(n2 > 0)) return toward;  // no plane: leave the vertex where it is
+  e2 = (1.0 / n2) * e2;
+  const Sym2 m2{{quad_form(m, e1), bilinear(m, e1, e2), quad_form(m, e2)}};
+  const Vec2 x[2] = {Vec2{{0.0, 0.0}}, Vec2{{len, 0.0}}};
+  const Vec2 a = regular_apex(m2, x);
+  return x0 + a[0] * e1 + a[1] * e2;
+}
+
 }  // namespace aniso

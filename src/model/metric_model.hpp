@@ -1,6 +1,7 @@
 #pragma once
-/// MetricModel<D>: the engine's length model for a metric field, in the plane (D = 2) and in
-/// space (D = 3). Built on the pure metric functions of src/metric.
+/// MetricModel<D, A>: the engine's length model for a metric field, in the plane (D = A = 2), in
+/// space (D = A = 3) and on a surface (triangles in R³, D = 2, A = 3: the metric is a 3×3 field
+/// read in each triangle's own plane). Built on the pure metric functions of src/metric.
 ///
 /// Each vertex carries its metric (sampled from the field when the vertex is made or moved), its
 /// logarithm and a hint for the next field query near it. Edge lengths use the two endpoint
@@ -42,14 +43,14 @@ struct MetricPoint {
 /// How the metric of a simplex is made from its vertices' (quality, ideal apex).
 enum class MetricMean { kLogEuclidean, kArithmetic };
 
-template <int D>
+template <int D, int A = D>
 class MetricModel {
  public:
-  using Point = MetricPoint<D>;
+  using Point = MetricPoint<A>;
   static constexpr int kDim = D;
-  static constexpr int kAmbient = D;  ///< the positions are in R^D
+  static constexpr int kAmbient = A;  ///< the positions are in R^A
   static constexpr const char* kName = "metric";
-  static constexpr int kN = sym_size(D);
+  static constexpr int kN = sym_size(A);
   /// The mean of each dimension by default. 2D: the plain mean, measured against the
   /// log-Euclidean one on the reference protocol and the function and solve loops: the same
   /// protocol figures within 0.06 points, the boundary-layer solve 5% worse, the circular front
@@ -57,21 +58,21 @@ class MetricModel {
   /// layer, and the plain mean is cheaper).
   static constexpr MetricMean kDefaultMean = D == 2 ? MetricMean::kArithmetic : MetricMean::kLogEuclidean;
 
-  explicit MetricModel(const MetricField<D>& field, MetricMean mean = kDefaultMean) : field_(field), mean_(mean) {}
+  explicit MetricModel(const MetricField<A>& field, MetricMean mean = kDefaultMean) : field_(field), mean_(mean) {}
 
   /// Whether the model reads its points' logarithms (only the log-Euclidean mean does).
   bool reads_logs() const { return mean_ == MetricMean::kLogEuclidean; }
 
   /// Stored data of vertex v (the mesh gives the coordinates).
-  Point point(Index v, const Vec<D>& x) const {
+  Point point(Index v, const Vec<A>& x) const {
     const size_t k = kN * static_cast<size_t>(v);
-    Point p{x, Sym<D>::load(&metric_[k]), {}, hint_[v]};
-    if (reads_logs()) p.log = Sym<D>::load(&log_[k]);
+    Point p{x, Sym<A>::load(&metric_[k]), {}, hint_[v]};
+    if (reads_logs()) p.log = Sym<A>::load(&log_[k]);
     return p;
   }
   /// A new point at x; `near` is a stored point close to x (its hint seeds the field query).
-  Point make(const Vec<D>& x, const Point& near) const {
-    const MetricSample<D> s = field_.eval(x, near.hint);
+  Point make(const Vec<A>& x, const Point& near) const {
+    const MetricSample<A> s = field_.eval(x, near.hint);
     return {x, s.m, s.log, s.hint};
   }
   void store(Index v, const Point& p) {
@@ -93,53 +94,57 @@ class MetricModel {
   }
 
   double length(const Point& a, const Point& b) const {
-    const Vec<D> e = b.x - a.x;
+    const Vec<A> e = b.x - a.x;
     return geometric_edge_length(metric_length(a.m, e), metric_length(b.m, e));
   }
   /// Length of a small displacement d at p.
-  double local_length(const Point& p, const Vec<D>& d) const { return std::sqrt(quad_form(p.m, d)); }
-  const Sym<D>& local_metric(const Point& p) const { return p.m; }
+  double local_length(const Point& p, const Vec<A>& d) const { return std::sqrt(quad_form(p.m, d)); }
+  const Sym<A>& local_metric(const Point& p) const { return p.m; }
 
   /// Parameter t in (0, 1) along a→b at which the metric length from a reaches the fraction f
   /// of the whole under the geometric rule: with r = lb/la, la (r^t − 1)/ln r = f la (r − 1)/ln r,
   /// so t = ln(1 + f(r − 1)) / ln r (t = f for a constant metric; f = ½ is the metric midpoint).
   double split_parameter(const Point& a, const Point& b, double f = 0.5) const {
-    const Vec<D> e = b.x - a.x;
+    const Vec<A> e = b.x - a.x;
     const double r = std::sqrt(quad_form(b.m, e) / quad_form(a.m, e));
     if (!(r > 0) || !std::isfinite(r)) return f;
     if (std::fabs(r - 1.0) < 1e-3) return f + 0.5 * f * (1.0 - f) * (r - 1.0);
     return std::log1p(f * (r - 1.0)) / std::log(r);
   }
 
-  /// Signed mean-ratio quality of the simplex p[0..D] in the mean of its vertex metrics.
+  /// Mean-ratio quality of the simplex p[0..D] in the mean of its vertex metrics: signed in the
+  /// plane and in space, unsigned on a surface (CellValidity tells a folded triangle there).
   double quality(const Point* const* p) const {
     double sqrt_det;
-    const Sym<D> m = mean_metric(p, &sqrt_det);
+    const Sym<A> m = mean_metric(p, &sqrt_det);
     const double* x[D + 1];
     for (int i = 0; i <= D; ++i) x[i] = p[i]->x.v.data();
-    return metric_quality<D>(x, m, sqrt_det);
+    if constexpr (D == A) return metric_quality<D>(x, m, sqrt_det);
+    else return metric_quality_surface_triangle(x[0], x[1], x[2], m);
   }
 
-  /// The apex making (facet, apex) the regular simplex in the mean metric of the facet and v.
-  Vec<D> ideal_apex(const Point* const* facet, const Point& v) const {
+  /// The apex making (facet, apex) the regular simplex in the mean metric of the facet and v; on
+  /// a surface, in the plane of the facet and v, on v's side.
+  Vec<A> ideal_apex(const Point* const* facet, const Point& v) const {
     const Point* p[D + 1];
-    Vec<D> x[D];
+    Vec<A> x[D];
     for (int i = 0; i < D; ++i) {
       p[i] = facet[i];
       x[i] = facet[i]->x;
     }
     p[D] = &v;
     double unused;
-    return regular_apex(mean_metric(p, &unused), x);
+    if constexpr (D == A) return regular_apex(mean_metric(p, &unused), x);
+    else return regular_apex_in_plane(mean_metric(p, &unused), x[0], x[1], v.x);
   }
 
 
  private:
   /// The mean metric of the D + 1 points (see the header), and its √det; the log-Euclidean mean is
   /// taken up to a scale (determinant 1), which neither quality nor ideal_apex depends on.
-  Sym<D> mean_metric(const Point* const* p, double* sqrt_det) const {
+  Sym<A> mean_metric(const Point* const* p, double* sqrt_det) const {
     constexpr int k = D + 1;
-    Sym<D> s;
+    Sym<A> s;
     if (mean_ == MetricMean::kArithmetic) {
       // no test for equal metrics: cheaper to add them (the test's branch mispredicted)
       for (int i = 0; i < k; ++i) s = s + p[i]->m;
@@ -158,7 +163,7 @@ class MetricModel {
     return log_euclidean_shape((1.0 / k) * s);
   }
 
-  const MetricField<D>& field_;
+  const MetricField<A>& field_;
   MetricMean mean_;
   // per vertex; the logarithms apart, since the arithmetic mean never reads them
   std::vector<double> metric_, log_;

@@ -1,0 +1,225 @@
+#include "adapt/adapt_surface.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "adapt/driver.hpp"
+#include "adapt/run.hpp"
+#include "adapt/surface_geometry.hpp"
+#include "core/error.hpp"
+#include "mesh/surface_check.hpp"
+#include "metric/curvature_metric.hpp"
+#include "model/metric_field.hpp"
+#include "model/metric_model.hpp"
+
+namespace aniso {
+
+namespace {
+
+double bounding_diagonal(const Mesh& m) {
+  Vec3 lo{{1e300, 1e300, 1e300}}, hi{{-1e300, -1e300, -1e300}};
+  for (Index v = 0; v < m.n_vertices(); ++v)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], m.xyz[3 * v + k]);
+      hi[k] = std::max(hi[k], m.xyz[3 * v + k]);
+    }
+  return norm(hi - lo);
+}
+
+Vec3 vertex(const Mesh& m, Index v) { return Vec3::load(&m.xyz[3 * static_cast<size_t>(v)]); }
+
+/// How far triangle c strays from the surface: the largest distance of its samples (the
+/// barycentric grid of step 1/6 and the centroid; the vertices lie on the surface), the best of
+/// them refined by a compass search in barycentric coordinates (steps 1/12 … 1/96), and the
+/// maximum of the quadratic through its edges' midpoint deviations, e(λ) = 4 Σ λ_i λ_j s_ij
+/// (signed: a saddle's deviations cancel in part), on a grid of step 1/24. The grid alone missed
+/// the continuous maximum by 1–5% on long thin triangles (measured from the surface back).
+double triangle_deviation(const SurfaceMesh& m, Index c, const ImplicitSurface& f) {
+  const Vec3 x[3] = {m.point(m.cell(c)[0]), m.point(m.cell(c)[1]), m.point(m.cell(c)[2])};
+  auto at = [&](double l1, double l2) { return (1.0 - l1 - l2) * x[0] + l1 * x[1] + l2 * x[2]; };
+  double l1 = 1.0 / 3.0, l2 = 1.0 / 3.0;
+  double worst = f.distance(at(l1, l2));
+  constexpr int kSteps = 6;
+  for (int i = 0; i <= kSteps; ++i)
+    for (int j = 0; i + j <= kSteps; ++j) {
+      if (i == kSteps || j == kSteps || i + j == 0) continue;
+      const double d = f.distance(at(double(i) / kSteps, double(j) / kSteps));
+      if (d > worst) worst = d, l1 = double(i) / kSteps, l2 = double(j) / kSteps;
+    }
+  for (double h = 1.0 / 12; h > 1.0 / 100; h *= 0.5) {
+    const double moves[6][2] = {{h, 0}, {-h, 0}, {0, h}, {0, -h}, {h, -h}, {-h, h}};
+    for (const auto& mv : moves) {
+      const double a = l1 + mv[0], b = l2 + mv[1];
+      if (a < 0 || b < 0 || a + b > 1) continue;
+      const double d = f.distance(at(a, b));
+      if (d > worst) worst = d, l1 = a, l2 = b;
+    }
+  }
+  auto signed_distance = [&](const Vec3& y) { return std::copysign(f.distance(y), f.value(y)); };
+  const double s01 = signed_distance(0.5 * (x[0] + x[1])), s12 = signed_distance(0.5 * (x[1] + x[2])),
+               s20 = signed_distance(0.5 * (x[2] + x[0]));
+  constexpr int kFine = 24;
+  for (int i = 0; i <= kFine; ++i)
+    for (int j = 0; i + j <= kFine; ++j) {
+      const double a = double(i) / kFine, b = double(j) / kFine, o = 1.0 - a - b;
+      worst = std::max(worst, std::fabs(4.0 * (o * a * s01 + a * b * s12 + b * o * s20)));
+    }
+  return worst;
+}
+
+/// The guarantee after the metric's work: rounds of splits of the longest edge of every triangle
+/// that strays more than `hausd` from the surface, until none does (or a round changes nothing).
+/// The curvature metric sizes the mesh so that only the largest of its triangles stray (those
+/// with all three edges near the band's top): this makes the bound hold everywhere, measured,
+/// at a few percent more triangles instead of a smaller size everywhere. Returns the splits.
+long refine_to_hausdorff(Engine<2, MetricModel<2, 3>>& eng, const ImplicitSurface& f, double hausd) {
+  SurfaceMesh& m = eng.mesh();
+  long total = 0;
+  std::vector<std::pair<Index, Index>> edges;
+  std::uint32_t since = 0;  // the first round looks at every triangle, the next at the new ones
+  for (int round = 0; round < 8; ++round) {
+    edges.clear();
+    const std::uint32_t now = m.next_stamp();
+    for (Index c = 0; c < m.cell_capacity(); ++c) {
+      if (!m.alive_cell(c) || !m.changed_since(c, since) || triangle_deviation(m, c, f) <= hausd) continue;
+      const Index* p = m.cell(c);
+      int longest = 0;
+      double best = -1;
+      for (int e = 0; e < 3; ++e) {
+        const double l = eng.length(p[Simplex<2>::kEdge[e][0]], p[Simplex<2>::kEdge[e][1]]);
+        if (l > best) best = l, longest = e;
+      }
+      const Index a = p[Simplex<2>::kEdge[longest][0]], b = p[Simplex<2>::kEdge[longest][1]];
+      edges.push_back({std::min(a, b), std::max(a, b)});
+    }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    long done = 0;
+    for (const auto& e : edges)
+      if (m.find_edge(e.first, e.second) != kNone && eng.split_edge(e.first, e.second) == OpResult::kApplied) ++done;
+    total += done;
+    since = now;
+    if (done == 0) break;
+  }
+  return total;
+}
+
+}  // namespace
+
+SurfaceDistance measure_surface_distance(const Mesh& m, const ImplicitSurface& f) {
+  SurfaceDistance d;
+  // triangles around each vertex, for each triangle's neighbourhood
+  std::vector<std::vector<Index>> around(m.n_vertices());
+  for (Index t = 0; t < m.n_triangles(); ++t)
+    for (int k = 0; k < 3; ++k) around[m.triangles[3 * t + k]].push_back(t);
+  constexpr int kLevels = 4;  // barycentric grid i + j + k = 4: 15 samples
+  double sum = 0;
+  long n = 0;
+  std::vector<Index> near;
+  for (Index t = 0; t < m.n_triangles(); ++t) {
+    const Vec3 a = vertex(m, m.triangles[3 * t]), b = vertex(m, m.triangles[3 * t + 1]), c = vertex(m, m.triangles[3 * t + 2]);
+    near.clear();
+    for (int k = 0; k < 3; ++k)
+      for (Index u : around[m.triangles[3 * t + k]]) near.push_back(u);
+    std::sort(near.begin(), near.end());
+    near.erase(std::unique(near.begin(), near.end()), near.end());
+    for (int i = 0; i <= kLevels; ++i)
+      for (int j = 0; i + j <= kLevels; ++j) {
+        const double wa = double(kLevels - i - j) / kLevels, wb = double(i) / kLevels, wc = double(j) / kLevels;
+        const Vec3 x = wa * a + wb * b + wc * c;
+        const Vec3 p = f.project(x);
+        const double dist = norm(x - p);
+        d.to_surface_max = std::max(d.to_surface_max, dist);
+        sum += dist;
+        ++n;
+        double back = 1e300;
+        for (Index u : near)
+          back = std::min(back, point_triangle_distance(p, vertex(m, m.triangles[3 * u]), vertex(m, m.triangles[3 * u + 1]),
+                                                        vertex(m, m.triangles[3 * u + 2])));
+        d.to_mesh_max = std::max(d.to_mesh_max, back);
+      }
+    const Vec3 nt = cross(b - a, c - a), ns = f.normal(f.project((1.0 / 3.0) * (a + b + c)));
+    const double cosine = std::clamp(std::fabs(dot(nt, ns)) / (norm(nt) * norm(ns)), 0.0, 1.0);
+    d.normal_angle_max_deg = std::max(d.normal_angle_max_deg, std::acos(cosine) * 180.0 / 3.14159265358979323846);
+  }
+  d.to_surface_mean = n ? sum / n : 0;
+  return d;
+}
+
+SurfaceAdaptResult adapt_surface(const Mesh& mesh, const SurfaceAdaptOptions& opt) {
+  SurfaceAdaptResult res;
+  Stopwatch sw;
+  validate_surface(mesh, opt.mesh_source);
+  if (opt.surface.empty())
+    throw InputError(opt.mesh_source, 0,
+                     "a surface mesh is adapted to its exact geometry: give it as --surface F (the implicit F(x, y, z) = 0); "
+                     "the discrete route (the input as the geometry) is not in yet");
+  const ImplicitSurface geometry(Expression::parse(opt.surface));
+  const double diagonal = bounding_diagonal(mesh);
+  res.hausd = opt.hausd > 0 ? opt.hausd : opt.hausd_rel * diagonal;
+  CurvatureMetricOptions co;
+  co.hausd = res.hausd;
+  co.hmin = opt.hmin;
+  co.hmax = std::isfinite(opt.hmax) ? opt.hmax : 0.1 * diagonal;
+  co.iso = opt.iso;
+  AnalyticMetric<3> field([&](const Vec3& x) { return curvature_metric(geometry.curvature(x), co); });
+
+  // the input's vertices onto F = 0, refused when one is far from it (the wrong F, or units)
+  Mesh start = mesh;
+  for (Index v = 0; v < start.n_vertices(); ++v) {
+    const Vec3 x = vertex(start, v), p = geometry.project(x);
+    if (!(norm(x - p) <= 0.1 * diagonal) || std::fabs(geometry.value(p)) > 1e-6 * (1.0 + std::fabs(geometry.value(x))))
+      throw InputError(opt.mesh_source, 0,
+                       "vertex " + std::to_string(v + 1) + " is not near the surface " + opt.surface +
+                           " (no point of F = 0 found within a tenth of the mesh's size: the wrong F, or the wrong units?)");
+    p.store(&start.xyz[3 * static_cast<size_t>(v)]);
+  }
+  res.before_distance = measure_surface_distance(mesh, geometry);
+  res.times.add("prepare", sw.seconds());
+
+  sw.restart();
+  SurfaceMesh work = SurfaceMesh::from_mesh(start);
+  MetricModel<2, 3> model(field);
+  BoundaryOptions bo{opt.angle_deg, opt.detect_angles, res.hausd};
+  bo.surface = &geometry;
+  AdaptOptions<2, 3> ao = driver_options<2, 3>(bo, opt.log, opt.check_each_phase);
+  ao.engine.split_length = opt.split_length;
+  ao.engine.collapse_length = 1.0 / opt.split_length;
+  ao.engine.collapse_max_new_length = std::min(ao.engine.collapse_max_new_length, opt.split_length);
+  res.times.add("setup", sw.seconds());
+  EngineRun run = run_engine(
+      work, model, [&](Index, const Vec3& x) { return model.make(x, MetricPoint<3>{}); }, ao, true);
+  for (const auto& p : run.engine.times.phases()) res.times.add(p.first, p.second);
+  sw.restart();
+  {
+    Engine<2, MetricModel<2, 3>> eng(work, model, ao.engine);
+    if (refine_to_hausdorff(eng, geometry, res.hausd) > 0) {
+      run.after = summarize(work, model);
+      run.mesh = work.to_mesh(&run.old_to_new);
+    }
+  }
+  res.times.add("hausdorff", sw.seconds());
+
+  sw.restart();
+  res.mesh = std::move(run.mesh);
+  res.mesh.ref_names = mesh.ref_names;
+  res.before = run.before;
+  res.after = run.after;
+  res.engine = run.engine;
+  res.metric.assign(6 * static_cast<size_t>(res.mesh.n_vertices()), 0.0);
+  for (Index v = 0; v < work.vertex_capacity(); ++v)
+    if (run.old_to_new[v] != kNone) model.point(v, work.point(v)).m.store(&res.metric[6 * static_cast<size_t>(run.old_to_new[v])]);
+  res.after_distance = measure_surface_distance(res.mesh, geometry);
+  res.times.add("measure", sw.seconds());
+  if (!res.engine.converged) res.unmet = "the adaptation did not settle in " + std::to_string(res.engine.passes) + " passes";
+  if (res.after_distance.hausdorff() > res.hausd) {
+    if (!res.unmet.empty()) res.unmet += "; ";
+    char line[160];
+    std::snprintf(line, sizeof line, "measured distance %.3g above the Hausdorff bound %.3g", res.after_distance.hausdorff(),
+                  res.hausd);
+    res.unmet += line;
+  }
+  return res;
+}
+
+}  // namespace aniso

@@ -1,0 +1,65 @@
+#pragma once
+/// Library entry point of surface remeshing (`aniso adapt SURFACE.mesh --surface F --hausd D`):
+/// a triangulated surface in R³ adapted by the one engine (MetricModel<2, 3>, the surface's
+/// boundary rules of boundary_curve.hpp) to the curvature metric of its exact geometry, the
+/// implicit F = 0, so that it stays within D of it with as few triangles as the metric allows.
+///
+/// Steps: validate the surface (surface_check.hpp), project its vertices onto F = 0, the
+/// curvature metric from F's exact derivatives (metric/curvature_metric.hpp) sampled wherever
+/// the engine asks, adapt, and measure the result against F both ways (SurfaceDistance).
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "adapt/adapt.hpp"
+#include "adapt/summary.hpp"
+#include "core/log.hpp"
+#include "core/timer.hpp"
+#include "mesh/mesh.hpp"
+
+namespace aniso {
+
+struct SurfaceAdaptOptions {
+  std::string surface;  ///< the implicit F(x, y, z) of F = 0 (required for now)
+  /// The Hausdorff bound: absolute when > 0, else hausd_rel times the bounding-box diagonal.
+  double hausd = 0;
+  double hausd_rel = 1e-3;
+  double hmin = 0;
+  double hmax = std::numeric_limits<double>::infinity();  ///< inf: a tenth of the diagonal
+  bool iso = false;
+  double split_length = 1.4142135623730951;  ///< as AdaptToMetricOptions::split_length
+  double angle_deg = 45.0;
+  bool detect_angles = true;
+  bool check_each_phase = false;
+  std::string mesh_source = "input mesh";
+  Log log;
+};
+
+/// The distance between a surface mesh and the exact surface, both ways: from 15 barycentric
+/// samples of every triangle to the surface (max, mean), and from the surface back to the mesh
+/// (the samples' projections onto the surface, each to the nearest of its triangle and that
+/// triangle's neighbours); and the largest angle between a triangle's normal and the surface's
+/// at its centroid.
+struct SurfaceDistance {
+  double to_surface_max = 0, to_surface_mean = 0, to_mesh_max = 0;
+  double normal_angle_max_deg = 0;
+  double hausdorff() const { return std::max(to_surface_max, to_mesh_max); }
+};
+
+struct SurfaceAdaptResult {
+  Mesh mesh;
+  std::vector<double> metric;  ///< 3×3 per vertex (Medit order)
+  MeshSummary before, after;
+  AdaptResult engine;
+  PhaseTimes times;
+  double hausd = 0;  ///< the bound used (absolute)
+  SurfaceDistance before_distance, after_distance;
+  std::string unmet;
+};
+
+SurfaceAdaptResult adapt_surface(const Mesh& mesh, const SurfaceAdaptOptions& options);
+
+class ImplicitSurface;
+SurfaceDistance measure_surface_distance(const Mesh& mesh, const ImplicitSurface& surface);
+
+}  // namespace aniso
