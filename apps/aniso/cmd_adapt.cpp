@@ -68,7 +68,7 @@ int run_adapt_surface(AdaptArgs& a, const Mesh& in) {
     nlohmann::json j;
     j["input"] = a.input;
     j["output"] = a.output;
-    j["surface"] = a.surface;
+    j["surface"] = a.surface.empty() ? "discrete" : a.surface;
     j["hausd"] = r.hausd;
     j["before"] = summary_json(r.before);
     j["after"] = summary_json(r.after);
@@ -82,7 +82,8 @@ int run_adapt_surface(AdaptArgs& a, const Mesh& in) {
     if (!r.unmet.empty()) j["unmet"] = r.unmet;
     std::printf("%s\n", j.dump().c_str());
   } else if (a.verbose >= 1) {
-    std::printf("surface  %s, Hausdorff bound %.3g%s\n%s%s", a.surface.c_str(), r.hausd,
+    const std::string geometry = a.surface.empty() ? "the input made smooth (its PN patches; no --surface)" : a.surface;
+    std::printf("surface  %s, Hausdorff bound %.3g%s\n%s%s", geometry.c_str(), r.hausd,
                 a.hausd_given ? "" : " (--hausd-rel times the bounding-box diagonal)", r.before.text("input " + a.input).c_str(),
                 r.after.text("output " + a.output).c_str());
     std::printf("  distance     to the surface max %.3g mean %.3g, surface to mesh max %.3g; normals within %.1f deg\n",

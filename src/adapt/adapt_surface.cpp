@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "adapt/driver.hpp"
+#include "adapt/discrete_surface.hpp"
 #include "adapt/run.hpp"
 #include "adapt/surface_geometry.hpp"
 #include "core/error.hpp"
@@ -34,16 +36,17 @@ Vec3 vertex(const Mesh& m, Index v) { return Vec3::load(&m.xyz[3 * static_cast<s
 /// maximum of the quadratic through its edges' midpoint deviations, e(λ) = 4 Σ λ_i λ_j s_ij
 /// (signed: a saddle's deviations cancel in part), on a grid of step 1/24. The grid alone missed
 /// the continuous maximum by 1–5% on long thin triangles (measured from the surface back).
-double triangle_deviation(const SurfaceMesh& m, Index c, const ImplicitSurface& f) {
+double triangle_deviation(const SurfaceMesh& m, Index c, const SurfaceGeometry& f) {
   const Vec3 x[3] = {m.point(m.cell(c)[0]), m.point(m.cell(c)[1]), m.point(m.cell(c)[2])};
+  const int patch = m.cref[c];
   auto at = [&](double l1, double l2) { return (1.0 - l1 - l2) * x[0] + l1 * x[1] + l2 * x[2]; };
   double l1 = 1.0 / 3.0, l2 = 1.0 / 3.0;
-  double worst = f.distance(at(l1, l2));
+  double worst = f.distance(at(l1, l2), patch);
   constexpr int kSteps = 6;
   for (int i = 0; i <= kSteps; ++i)
     for (int j = 0; i + j <= kSteps; ++j) {
       if (i == kSteps || j == kSteps || i + j == 0) continue;
-      const double d = f.distance(at(double(i) / kSteps, double(j) / kSteps));
+      const double d = f.distance(at(double(i) / kSteps, double(j) / kSteps), patch);
       if (d > worst) worst = d, l1 = double(i) / kSteps, l2 = double(j) / kSteps;
     }
   for (double h = 1.0 / 12; h > 1.0 / 100; h *= 0.5) {
@@ -51,11 +54,11 @@ double triangle_deviation(const SurfaceMesh& m, Index c, const ImplicitSurface& 
     for (const auto& mv : moves) {
       const double a = l1 + mv[0], b = l2 + mv[1];
       if (a < 0 || b < 0 || a + b > 1) continue;
-      const double d = f.distance(at(a, b));
+      const double d = f.distance(at(a, b), patch);
       if (d > worst) worst = d, l1 = a, l2 = b;
     }
   }
-  auto signed_distance = [&](const Vec3& y) { return std::copysign(f.distance(y), f.value(y)); };
+  auto signed_distance = [&](const Vec3& y) { return f.signed_distance(y, patch); };
   const double s01 = signed_distance(0.5 * (x[0] + x[1])), s12 = signed_distance(0.5 * (x[1] + x[2])),
                s20 = signed_distance(0.5 * (x[2] + x[0]));
   constexpr int kFine = 24;
@@ -72,7 +75,7 @@ double triangle_deviation(const SurfaceMesh& m, Index c, const ImplicitSurface& 
 /// The curvature metric sizes the mesh so that only the largest of its triangles stray (those
 /// with all three edges near the band's top): this makes the bound hold everywhere, measured,
 /// at a few percent more triangles instead of a smaller size everywhere. Returns the splits.
-long refine_to_hausdorff(Engine<2, MetricModel<2, 3>>& eng, const ImplicitSurface& f, double hausd) {
+long refine_to_hausdorff(Engine<2, MetricModel<2, 3>>& eng, const SurfaceGeometry& f, double hausd) {
   SurfaceMesh& m = eng.mesh();
   long total = 0;
   std::vector<std::pair<Index, Index>> edges;
@@ -106,7 +109,7 @@ long refine_to_hausdorff(Engine<2, MetricModel<2, 3>>& eng, const ImplicitSurfac
 
 }  // namespace
 
-SurfaceDistance measure_surface_distance(const Mesh& m, const ImplicitSurface& f) {
+SurfaceDistance measure_surface_distance(const Mesh& m, const SurfaceGeometry& f) {
   SurfaceDistance d;
   // triangles around each vertex, for each triangle's neighbourhood
   std::vector<std::vector<Index>> around(m.n_vertices());
@@ -127,7 +130,7 @@ SurfaceDistance measure_surface_distance(const Mesh& m, const ImplicitSurface& f
       for (int j = 0; i + j <= kLevels; ++j) {
         const double wa = double(kLevels - i - j) / kLevels, wb = double(i) / kLevels, wc = double(j) / kLevels;
         const Vec3 x = wa * a + wb * b + wc * c;
-        const Vec3 p = f.project(x);
+        const Vec3 p = f.project(x, m.triangle_ref[t]);
         const double dist = norm(x - p);
         d.to_surface_max = std::max(d.to_surface_max, dist);
         sum += dist;
@@ -138,7 +141,7 @@ SurfaceDistance measure_surface_distance(const Mesh& m, const ImplicitSurface& f
                                                         vertex(m, m.triangles[3 * u + 2])));
         d.to_mesh_max = std::max(d.to_mesh_max, back);
       }
-    const Vec3 nt = cross(b - a, c - a), ns = f.normal(f.project((1.0 / 3.0) * (a + b + c)));
+    const Vec3 nt = cross(b - a, c - a), ns = f.normal(f.project((1.0 / 3.0) * (a + b + c), m.triangle_ref[t]));
     const double cosine = std::clamp(std::fabs(dot(nt, ns)) / (norm(nt) * norm(ns)), 0.0, 1.0);
     d.normal_angle_max_deg = std::max(d.normal_angle_max_deg, std::acos(cosine) * 180.0 / 3.14159265358979323846);
   }
@@ -150,11 +153,23 @@ SurfaceAdaptResult adapt_surface(const Mesh& mesh, const SurfaceAdaptOptions& op
   SurfaceAdaptResult res;
   Stopwatch sw;
   validate_surface(mesh, opt.mesh_source);
-  if (opt.surface.empty())
-    throw InputError(opt.mesh_source, 0,
-                     "a surface mesh is adapted to its exact geometry: give it as --surface F (the implicit F(x, y, z) = 0); "
-                     "the discrete route (the input as the geometry) is not in yet");
-  const ImplicitSurface geometry(Expression::parse(opt.surface));
+  // the geometry: the user's exact surface, else the input made smooth (the only truth then)
+  std::unique_ptr<SurfaceGeometry> owned;
+  const ImplicitSurface* implicit = nullptr;
+  const DiscreteSurface* discrete = nullptr;
+  Mesh start = mesh;
+  if (!opt.surface.empty()) {
+    auto f = std::make_unique<ImplicitSurface>(Expression::parse(opt.surface));
+    implicit = f.get();
+    owned = std::move(f);
+  } else {
+    auto f = std::make_unique<DiscreteSurface>(mesh, opt.angle_deg, opt.detect_angles);
+    discrete = f.get();
+    owned = std::move(f);
+    // the working mesh carries the patches as its refs (mapped back at the end)
+    for (Index t = 0; t < start.n_triangles(); ++t) start.triangle_ref[t] = discrete->patch(t);
+  }
+  const SurfaceGeometry& geometry = *owned;
   const double diagonal = bounding_diagonal(mesh);
   res.hausd = opt.hausd > 0 ? opt.hausd : opt.hausd_rel * diagonal;
   CurvatureMetricOptions co;
@@ -165,16 +180,15 @@ SurfaceAdaptResult adapt_surface(const Mesh& mesh, const SurfaceAdaptOptions& op
   AnalyticMetric<3> field([&](const Vec3& x) { return curvature_metric(geometry.curvature(x), co); });
 
   // the input's vertices onto F = 0, refused when one is far from it (the wrong F, or units)
-  Mesh start = mesh;
-  for (Index v = 0; v < start.n_vertices(); ++v) {
-    const Vec3 x = vertex(start, v), p = geometry.project(x);
-    if (!(norm(x - p) <= 0.1 * diagonal) || std::fabs(geometry.value(p)) > 1e-6 * (1.0 + std::fabs(geometry.value(x))))
+  for (Index v = 0; implicit && v < start.n_vertices(); ++v) {
+    const Vec3 x = vertex(start, v), p = implicit->project(x);
+    if (!(norm(x - p) <= 0.1 * diagonal) || std::fabs(implicit->value(p)) > 1e-6 * (1.0 + std::fabs(implicit->value(x))))
       throw InputError(opt.mesh_source, 0,
                        "vertex " + std::to_string(v + 1) + " is not near the surface " + opt.surface +
                            " (no point of F = 0 found within a tenth of the mesh's size: the wrong F, or the wrong units?)");
     p.store(&start.xyz[3 * static_cast<size_t>(v)]);
   }
-  res.before_distance = measure_surface_distance(mesh, geometry);
+  res.before_distance = measure_surface_distance(start, geometry);
   res.times.add("prepare", sw.seconds());
 
   sw.restart();
@@ -210,6 +224,8 @@ SurfaceAdaptResult adapt_surface(const Mesh& mesh, const SurfaceAdaptOptions& op
   for (Index v = 0; v < work.vertex_capacity(); ++v)
     if (run.old_to_new[v] != kNone) model.point(v, work.point(v)).m.store(&res.metric[6 * static_cast<size_t>(run.old_to_new[v])]);
   res.after_distance = measure_surface_distance(res.mesh, geometry);
+  if (discrete)
+    for (Index t = 0; t < res.mesh.n_triangles(); ++t) res.mesh.triangle_ref[t] = discrete->patch_ref(res.mesh.triangle_ref[t]);
   res.times.add("measure", sw.seconds());
   if (!res.engine.converged) res.unmet = "the adaptation did not settle in " + std::to_string(res.engine.passes) + " passes";
   if (res.after_distance.hausdorff() > res.hausd) {

@@ -1,12 +1,15 @@
 #pragma once
-/// Library entry point of surface remeshing (`aniso adapt SURFACE.mesh --surface F --hausd D`):
+/// Library entry point of surface remeshing (`aniso adapt SURFACE.mesh [--surface F] --hausd D`):
 /// a triangulated surface in R³ adapted by the one engine (MetricModel<2, 3>, the surface's
-/// boundary rules of boundary_curve.hpp) to the curvature metric of its exact geometry, the
-/// implicit F = 0, so that it stays within D of it with as few triangles as the metric allows.
+/// boundary rules of boundary_curve.hpp) to the curvature metric of its geometry, so that it
+/// stays within D of it with as few triangles as the metric allows. The geometry is the exact
+/// implicit F = 0 when given (surface_geometry.hpp), else the input made smooth
+/// (discrete_surface.hpp: its PN patches, with ridges kept).
 ///
 /// Steps: validate the surface (surface_check.hpp), project its vertices onto F = 0, the
-/// curvature metric from F's exact derivatives (metric/curvature_metric.hpp) sampled wherever
-/// the engine asks, adapt, and measure the result against F both ways (SurfaceDistance).
+/// curvature metric (metric/curvature_metric.hpp) sampled wherever the engine asks, adapt, split
+/// the triangles that still stray beyond D, and measure the result against the geometry both
+/// ways (SurfaceDistance).
 #include <limits>
 #include <string>
 #include <vector>
@@ -20,7 +23,8 @@
 namespace aniso {
 
 struct SurfaceAdaptOptions {
-  std::string surface;  ///< the implicit F(x, y, z) of F = 0 (required for now)
+  /// The implicit F(x, y, z) of the exact surface F = 0; empty: the input mesh is the geometry.
+  std::string surface;
   /// The Hausdorff bound: absolute when > 0, else hausd_rel times the bounding-box diagonal.
   double hausd = 0;
   double hausd_rel = 1e-3;
@@ -59,7 +63,8 @@ struct SurfaceAdaptResult {
 
 SurfaceAdaptResult adapt_surface(const Mesh& mesh, const SurfaceAdaptOptions& options);
 
-class ImplicitSurface;
-SurfaceDistance measure_surface_distance(const Mesh& mesh, const ImplicitSurface& surface);
+class SurfaceGeometry;
+/// (The triangle refs of `mesh` name the geometry's patches, see SurfaceGeometry::project.)
+SurfaceDistance measure_surface_distance(const Mesh& mesh, const SurfaceGeometry& surface);
 
 }  // namespace aniso

@@ -132,7 +132,7 @@ bool BoundaryRules<2, A>::place(Index v, const Ball&, const Point& d, Point& x) 
   const Index far = along > 0 ? w : u;
   const double s = std::min(0.45, std::fabs(along) / norm(m_.point(far) - pv));
   if (s < 1e-4) return false;
-  x = on_surface(curve_point(v, far, s));
+  x = on_curve(curve_point(v, far, s));
   return true;
 }
 

@@ -50,7 +50,7 @@ class BoundaryRules<2, A> {
   /// The curve's point; on a surface with a geometry, projected onto it (an open surface's
   /// border and a ridge lie on the surface too).
   Point split_point(const Shell& shell, const Point&, const Point&, double s) const {
-    return on_surface(curve_point(shell.a, shell.b, s));
+    return on_curve(curve_point(shell.a, shell.b, s));
   }
   bool feature_allows_collapse(Index, Index, const Ball&, Index& other) const {
     other = kNone;
@@ -64,15 +64,23 @@ class BoundaryRules<2, A> {
   int move_directions(Index v, const Sym<A>& metric, Point* dirs) const;
   void refresh(Index) {}
 
-  /// In the plane the straight point; on a surface with a geometry, projected onto it.
-  Point interior_point(const Point& a, const Point& b, double s) const { return on_surface(a + s * (b - a)); }
-  /// x itself, or on a surface with a geometry its projection.
-  Point on_surface(const Point& x) const {
-    if constexpr (A == 3) return opt_.surface ? opt_.surface->project(x) : x;
+  /// In the plane the straight point; on a surface with a geometry, projected onto it (onto the
+  /// patch of the shell's triangles).
+  Point interior_point(const Shell& shell, const Point& a, const Point& b, double s) const {
+    return on_surface(a + s * (b - a), m_.cref[shell.cells[0]]);
+  }
+  /// x itself, or on a surface with a geometry its projection (onto `patch`, see SurfaceGeometry).
+  Point on_surface(const Point& x, int patch) const {
+    if constexpr (A == 3) return opt_.surface ? opt_.surface->project(x, patch) : x;
+    else return x;
+  }
+  /// A point of a boundary curve: projected when the geometry holds its curves.
+  Point on_curve(const Point& x) const {
+    if constexpr (A == 3) return opt_.surface && opt_.surface->holds_curves() ? opt_.surface->project(x) : x;
     else return x;
   }
   bool place_interior(Index v, const Point& d, Point& x) const {
-    x = interior_point(m_.point(v), m_.point(v) + d, 1.0);
+    x = on_surface(m_.point(v) + d, m_.cref[m_.v2c[v]]);
     return true;
   }
   /// In the plane four directions 45° apart; on a surface the metric's principal axes in the

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "adapt/pn_patch.hpp"
 #include "metric/eigen.hpp"
 
 namespace aniso {
@@ -260,21 +261,6 @@ Vec3 surface_curve_point(const Vec3& a, const Vec3& b, const Vec3& na, const Vec
   const Vec3 c2 = (1.0 / 3.0) * (2.0 * b + a - wb * nb);
   const double r = 1 - s;
   return (r * r * r) * a + (3 * r * r * s) * c1 + (3 * r * s * s) * c2 + (s * s * s) * b;
-}
-
-/// The point of the PN triangle patch over (p0, p1, p2) with unit normals n0, n1, n2 at
-/// barycentric coordinates (w0, w1, w2).
-Vec3 pn_patch_point(const Vec3 p[3], const Vec3 n[3], const double w[3]) {
-  // control point next to p[i] towards p[j]: (2 p_i + p_j − ((p_j − p_i)·n_i) n_i) / 3
-  auto c = [&](int i, int j) { return (1.0 / 3.0) * (2.0 * p[i] + p[j] - dot(p[j] - p[i], n[i]) * n[i]); };
-  const Vec3 b01 = c(0, 1), b10 = c(1, 0), b12 = c(1, 2), b21 = c(2, 1), b20 = c(2, 0), b02 = c(0, 2);
-  const Vec3 e = (1.0 / 6.0) * (b01 + b10 + b12 + b21 + b20 + b02);
-  const Vec3 v = (1.0 / 3.0) * (p[0] + p[1] + p[2]);
-  const Vec3 centre = e + 0.5 * (e - v);
-  const double u0 = w[0], u1 = w[1], u2 = w[2];
-  return (u0 * u0 * u0) * p[0] + (u1 * u1 * u1) * p[1] + (u2 * u2 * u2) * p[2] +
-         (3 * u0 * u0 * u1) * b01 + (3 * u0 * u1 * u1) * b10 + (3 * u1 * u1 * u2) * b12 +
-         (3 * u1 * u2 * u2) * b21 + (3 * u2 * u2 * u0) * b20 + (3 * u2 * u0 * u0) * b02 + (6 * u0 * u1 * u2) * centre;
 }
 
 /// Projects the displacement d of surface vertex v onto the plane of normal n. When n is an

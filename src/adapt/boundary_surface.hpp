@@ -92,7 +92,7 @@ class BoundaryRules<3, 3> {
   void refresh(Index v);
 
   /// Inside the volume: straight lines, the metric's principal axes.
-  Vec3 interior_point(const Vec3& a, const Vec3& b, double s) const { return a + s * (b - a); }
+  Vec3 interior_point(const Shell&, const Vec3& a, const Vec3& b, double s) const { return a + s * (b - a); }
   bool place_interior(Index v, const Vec3& d, Vec3& x) const {
     x = m_.point(v) + d;
     return true;

@@ -50,7 +50,7 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_split(Index a, In
 
   const Point pa = point(a), pb = point(b);
   const double s = model_.split_parameter(pa, pb, fraction);
-  const Position x = boundary ? rules_.split_point(sh, pa.x, pb.x, s) : rules_.interior_point(pa.x, pb.x, s);
+  const Position x = boundary ? rules_.split_point(sh, pa.x, pb.x, s) : rules_.interior_point(sh, pa.x, pb.x, s);
 
   // evaluate: both halves of every cell valid
   for (Index c : sh.cells)

@@ -6,7 +6,7 @@
 
 namespace aniso {
 
-Vec3 ImplicitSurface::project(const Vec3& x0) const {
+Vec3 ImplicitSurface::project(const Vec3& x0, int) const {
   Vec3 x = x0;
   for (int it = 0; it < 30; ++it) {
     const Dual2 d = f_.eval(x.v.data());

@@ -18,11 +18,9 @@ namespace aniso {
 class ImplicitSurface final : public SurfaceGeometry {
  public:
   explicit ImplicitSurface(Expression f) : f_(std::move(f)) {}
-  Vec3 project(const Vec3& x) const override;
+  Vec3 project(const Vec3& x, int patch = -1) const override;
   Vec3 normal(const Vec3& x) const override;
-  SurfaceCurvature curvature(const Vec3& x) const;
-  /// |x − project(x)|: the distance of a point near the surface to it.
-  double distance(const Vec3& x) const { return norm(x - project(x)); }
+  SurfaceCurvature curvature(const Vec3& x) const override;
   double value(const Vec3& x) const { return f_.value(x.v.data()); }
   const Expression& expression() const { return f_; }
 

@@ -107,8 +107,68 @@ TEST(AdaptSurface, TheBoundIsRelativeByDefaultAndBadGeometryIsRefused) {
   EXPECT_NEAR(r.hausd, 2e-3 * std::sqrt(2.5 * 2.5 * 2 + 0.5 * 0.5), 1e-3 * r.hausd);  // the bounding box's diagonal
   o.surface = "x^2+y^2+z^2-100";  // another surface, far away
   EXPECT_THROW(adapt_surface(start, o), InputError);
-  o.surface = "";
-  EXPECT_THROW(adapt_surface(start, o), InputError);
+}
+
+TEST(AdaptSurface, DiscreteGeometryStaysNearTheExactSurface) {
+  // no --surface: the input (a fine torus) made smooth is the geometry; the result is within
+  // the bound of that reconstruction, and so near the exact torus too
+  SurfaceAdaptOptions o;
+  o.hausd = 2e-3;
+  o.log.verbosity = 0;
+  o.check_each_phase = true;
+  const SurfaceAdaptResult r = adapt_surface(torus_surface(1.0, 0.25, 96, 24), o);
+  EXPECT_TRUE(r.unmet.empty()) << r.unmet;
+  EXPECT_LE(r.after_distance.hausdorff(), 2e-3);
+  const ImplicitSurface exact(Expression::parse(kTorus));
+  SurfaceDistance d = measure_surface_distance(r.mesh, exact);
+  EXPECT_LE(d.hausdorff(), 2.6e-3);  // the bound, and the reconstruction's own error (PN of a 96 x 24 grid)
+  EXPECT_TRUE(is_closed_surface(r.mesh));
+  // about as many triangles as the exact geometry needs for the same bound
+  o.surface = kTorus;
+  o.check_each_phase = false;
+  const Index exact_count = adapt_surface(torus_surface(1.0, 0.25, 96, 24), o).mesh.n_triangles();
+  EXPECT_LT(r.mesh.n_triangles(), 1.25 * exact_count) << exact_count;
+}
+
+TEST(AdaptSurface, DiscreteCylinderKeepsItsRimsAndFlatCaps) {
+  SurfaceAdaptOptions o;
+  o.hausd = 1e-3;
+  o.log.verbosity = 0;
+  o.check_each_phase = true;
+  const Mesh start = cylinder_surface(1.0, 2.0, 96, 8, 8);
+  const SurfaceAdaptResult r = adapt_surface(start, o);
+  EXPECT_TRUE(r.unmet.empty()) << r.unmet;
+  const Mesh& m = r.mesh;
+  EXPECT_TRUE(is_closed_surface(m));
+  // the refs are the input's: a vertex of a cap triangle and of a side triangle is a rim vertex
+  std::vector<int> seen(m.n_vertices(), 0);
+  for (Index t = 0; t < m.n_triangles(); ++t)
+    for (int k = 0; k < 3; ++k) seen[m.triangles[3 * t + k]] |= 1 << m.triangle_ref[t];
+  int rim[2] = {0, 0};
+  for (Index v = 0; v < m.n_vertices(); ++v) {
+    const double* p = m.point(v);
+    const double rho = std::hypot(p[0], p[1]);
+    if (seen[v] & (1 << 2)) {
+      EXPECT_EQ(p[2], 0.0) << v;  // the caps exactly flat
+    }
+    if (seen[v] & (1 << 3)) {
+      EXPECT_EQ(p[2], 2.0) << v;
+    }
+    if ((seen[v] & 2) && (seen[v] & 12)) {
+      ++rim[p[2] == 0.0 ? 0 : 1];
+      EXPECT_LT(std::fabs(rho - 1.0), 1e-3) << v;  // on the rim circle, within the bound
+    }
+  }
+  // each rim a closed polyline: as many rim edges (listed, with their ref) as rim vertices
+  int rim_edges[2] = {0, 0};
+  for (Index e = 0; e < m.n_edges(); ++e) {
+    const double z0 = m.point(m.edges[2 * e])[2], z1 = m.point(m.edges[2 * e + 1])[2];
+    if (z0 == z1 && (z0 == 0.0 || z0 == 2.0)) ++rim_edges[z0 == 0.0 ? 0 : 1];
+  }
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_GT(rim[k], 20);
+    EXPECT_EQ(rim_edges[k], rim[k]);
+  }
 }
 
 }  // namespace
