@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "adapt/adapt_surface.hpp"
 #include "cli.hpp"
 #include "core/error.hpp"
 #include "io/mesh_io.hpp"
@@ -21,7 +22,56 @@ struct HdeArgs {
   HdeOptions opt;
   bool no_angle = false, json = false, check = false;
   int verbose = 1;
+  std::string surface;  // a surface mesh's exact geometry (HDE in R6)
 };
+
+/// aniso hde SURF.mesh: a surface lifted to (x, y, z, s h n) in R6 (adapt_surface.hpp).
+int run_hde_surface(HdeArgs& a, const Mesh& in, const Stopwatch& total) {
+  if (!a.function.empty() || !a.field.empty() || !a.svg.empty())
+    throw InputError(a.input, 0, "a surface mesh is lifted by its normals: --function, --field and --svg are for planar meshes");
+  SurfaceHdeOptions so;
+  so.surface = a.surface;
+  so.scale = a.opt.scale > 0 ? a.opt.scale : so.scale;
+  so.target = a.opt.target;
+  so.length = a.opt.length;
+  so.cycles = std::min(a.opt.cycles, 3);
+  so.angle_deg = a.opt.angle_deg;
+  so.detect_angles = !a.no_angle;
+  so.check_each_phase = a.check;
+  so.mesh_source = a.input;
+  so.log = a.opt.log;
+  const SurfaceHdeResult r = adapt_surface_hde(in, so);
+  OutputBatch batch;
+  write_mesh(batch.add(a.output), r.mesh);
+  batch.commit();
+  const SurfaceDistance& d = r.distance;
+  if (a.json) {
+    nlohmann::json j;
+    j["input"] = a.input;
+    j["output"] = a.output;
+    j["surface"] = a.surface.empty() ? "discrete" : a.surface;
+    j["after"] = summary_json(r.after);
+    j["lift"] = {{"weight", r.weight}, {"scale", so.scale}, {"length", r.length}, {"lifted_area", r.lifted_area}};
+    j["cycles"] = r.cycle_elements;
+    j["distance"] = {{"to_surface_max", d.to_surface_max}, {"to_surface_mean", d.to_surface_mean},
+                     {"to_mesh_max", d.to_mesh_max}, {"hausdorff", d.hausdorff()},
+                     {"normal_angle_max_deg", d.normal_angle_max_deg}};
+    j["seconds_total"] = total.seconds();
+    j["targets_met"] = r.unmet.empty();
+    std::printf("%s\n", j.dump().c_str());
+  } else if (a.verbose >= 1) {
+    std::printf("%s", r.after.text("output " + a.output + " (lengths and quality in R6, over L)").c_str());
+    std::printf("  lift         (x, y, z, w n), w = s h = %.4g (s %.3g), L %.4g\n", r.weight, so.scale, r.length);
+    std::printf("  distance     to the surface max %.3g mean %.3g, surface to mesh max %.3g; normals within %.1f deg\n",
+                d.to_surface_max, d.to_surface_mean, d.to_mesh_max, d.normal_angle_max_deg);
+    std::printf("  time         %.3f s\n", total.seconds());
+  }
+  if (!r.unmet.empty()) {
+    std::fprintf(stderr, "aniso: targets not fully met: %s\n", r.unmet.c_str());
+    return kUnmet;
+  }
+  return kDone;
+}
 
 std::unique_ptr<LiftSource2> make_source(const HdeArgs& a, const Mesh& mesh, const Log& log) {
   if (!a.function.empty() == !a.field.empty()) throw InputError("hde", 0, "give exactly one of --function EXPR and --field IN.sol");
@@ -48,8 +98,9 @@ int run_hde(HdeArgs& a) {
   check_output_path(a.output, {".mesh", ".meshb", ".msh", ".vtu"});  // before any work
   if (!a.svg.empty()) check_output_path(a.svg, {".svg"});
   const Mesh in = load_mesh(a.input, a.opt.log);
-  if (in.dim != 2 || in.n_tetrahedra() > 0) throw InputError(a.input, 0, "hde adapts planar triangle meshes");
   check_output_is_not_input(a.output, a.input);
+  if (in.dim == 3 && in.n_tetrahedra() == 0 && in.n_triangles() > 0) return run_hde_surface(a, in, total);
+  if (in.dim != 2 || in.n_tetrahedra() > 0) throw InputError(a.input, 0, "hde adapts planar triangle meshes and surfaces");
   const std::unique_ptr<LiftSource2> source = make_source(a, in, a.opt.log);
   const HdeResult r = adapt_hde(in, *source, a.opt);
   OutputBatch batch;
@@ -92,11 +143,14 @@ int run_hde(HdeArgs& a) {
 
 Command add_hde(CLI::App& root) {
   auto args = std::make_shared<HdeArgs>();
-  CLI::App* app = root.add_subcommand("hde", "adapt to a function by higher-dimensional embedding (no metric)");
-  app->add_option("input", args->input, "input planar mesh")->required();
+  CLI::App* app = root.add_subcommand("hde", "adapt to a function (planar mesh) or a surface by higher-dimensional embedding (no metric)");
+  app->add_option("input", args->input, "input planar or surface mesh")->required();
   app->add_option("--function", args->function, "f(x, y), e.g. \"tanh(60*x)-tanh(60*(x-y)-30)\"");
   app->add_option("--field", args->field, "f at the vertices (.sol scalar): ∇f and H recovered");
-  app->add_option("--scale", args->opt.scale, "s: lift (x, y, s f, s f_x, s f_y) in the data's units (default: normalised)");
+  app->add_option("--scale", args->opt.scale,
+                  "s: lift (x, y, s f, s f_x, s f_y) in the data's units (default: normalised); a surface: (x, y, z, s h n), "
+                  "h the mean side of its box (default 0.5)");
+  app->add_option("--surface", args->surface, "a surface mesh's exact geometry, the implicit F(x, y, z) = 0 (default: the input made smooth)");
   auto* strength =
       app->add_option("--strength", args->opt.strength, "s0 of the normalised lift (fixed; default: from --area-ratio)")
           ->each([args](const std::string&) { args->opt.area_ratio = 0; });

@@ -13,6 +13,7 @@
 #include "metric/curvature_metric.hpp"
 #include "model/metric_field.hpp"
 #include "model/metric_model.hpp"
+#include "model/surface_embedding_model.hpp"
 
 namespace aniso {
 
@@ -149,28 +150,59 @@ SurfaceDistance measure_surface_distance(const Mesh& m, const SurfaceGeometry& f
   return d;
 }
 
+namespace {
+
+/// What both surface pipelines start from: the validated input, its geometry (the user's exact
+/// surface, else the input made smooth: the only truth then) and the working copy (vertices on
+/// the exact surface; triangle refs the geometry's patches in the discrete case).
+struct SurfaceSetup {
+  std::unique_ptr<SurfaceGeometry> geometry;
+  const DiscreteSurface* discrete = nullptr;
+  Mesh start;
+  double diagonal = 0;
+  /// The output's refs back from patches to the input's.
+  void restore_refs(Mesh& m) const {
+    if (discrete)
+      for (Index t = 0; t < m.n_triangles(); ++t) m.triangle_ref[t] = discrete->patch_ref(m.triangle_ref[t]);
+  }
+};
+
+SurfaceSetup prepare_surface(const Mesh& mesh, const std::string& surface, double angle_deg, bool detect_angles,
+                             const std::string& source) {
+  validate_surface(mesh, source);
+  SurfaceSetup s;
+  s.start = mesh;
+  s.diagonal = bounding_diagonal(mesh);
+  if (surface.empty()) {
+    auto f = std::make_unique<DiscreteSurface>(mesh, angle_deg, detect_angles);
+    s.discrete = f.get();
+    for (Index t = 0; t < s.start.n_triangles(); ++t) s.start.triangle_ref[t] = f->patch(t);
+    s.geometry = std::move(f);
+    return s;
+  }
+  auto f = std::make_unique<ImplicitSurface>(Expression::parse(surface));
+  // the input's vertices onto F = 0, refused when one is far from it (the wrong F, or units)
+  for (Index v = 0; v < s.start.n_vertices(); ++v) {
+    const Vec3 x = vertex(s.start, v), p = f->project(x);
+    if (!(norm(x - p) <= 0.1 * s.diagonal) || std::fabs(f->value(p)) > 1e-6 * (1.0 + std::fabs(f->value(x))))
+      throw InputError(source, 0,
+                       "vertex " + std::to_string(v + 1) + " is not near the surface " + surface +
+                           " (no point of F = 0 found within a tenth of the mesh's size: the wrong F, or the wrong units?)");
+    p.store(&s.start.xyz[3 * static_cast<size_t>(v)]);
+  }
+  s.geometry = std::move(f);
+  return s;
+}
+
+}  // namespace
+
 SurfaceAdaptResult adapt_surface(const Mesh& mesh, const SurfaceAdaptOptions& opt) {
   SurfaceAdaptResult res;
   Stopwatch sw;
-  validate_surface(mesh, opt.mesh_source);
-  // the geometry: the user's exact surface, else the input made smooth (the only truth then)
-  std::unique_ptr<SurfaceGeometry> owned;
-  const ImplicitSurface* implicit = nullptr;
-  const DiscreteSurface* discrete = nullptr;
-  Mesh start = mesh;
-  if (!opt.surface.empty()) {
-    auto f = std::make_unique<ImplicitSurface>(Expression::parse(opt.surface));
-    implicit = f.get();
-    owned = std::move(f);
-  } else {
-    auto f = std::make_unique<DiscreteSurface>(mesh, opt.angle_deg, opt.detect_angles);
-    discrete = f.get();
-    owned = std::move(f);
-    // the working mesh carries the patches as its refs (mapped back at the end)
-    for (Index t = 0; t < start.n_triangles(); ++t) start.triangle_ref[t] = discrete->patch(t);
-  }
-  const SurfaceGeometry& geometry = *owned;
-  const double diagonal = bounding_diagonal(mesh);
+  const SurfaceSetup setup = prepare_surface(mesh, opt.surface, opt.angle_deg, opt.detect_angles, opt.mesh_source);
+  const Mesh& start = setup.start;
+  const SurfaceGeometry& geometry = *setup.geometry;
+  const double diagonal = setup.diagonal;
   res.hausd = opt.hausd > 0 ? opt.hausd : opt.hausd_rel * diagonal;
   CurvatureMetricOptions co;
   co.hausd = res.hausd;
@@ -178,16 +210,6 @@ SurfaceAdaptResult adapt_surface(const Mesh& mesh, const SurfaceAdaptOptions& op
   co.hmax = std::isfinite(opt.hmax) ? opt.hmax : 0.1 * diagonal;
   co.iso = opt.iso;
   AnalyticMetric<3> field([&](const Vec3& x) { return curvature_metric(geometry.curvature(x), co); });
-
-  // the input's vertices onto F = 0, refused when one is far from it (the wrong F, or units)
-  for (Index v = 0; implicit && v < start.n_vertices(); ++v) {
-    const Vec3 x = vertex(start, v), p = implicit->project(x);
-    if (!(norm(x - p) <= 0.1 * diagonal) || std::fabs(implicit->value(p)) > 1e-6 * (1.0 + std::fabs(implicit->value(x))))
-      throw InputError(opt.mesh_source, 0,
-                       "vertex " + std::to_string(v + 1) + " is not near the surface " + opt.surface +
-                           " (no point of F = 0 found within a tenth of the mesh's size: the wrong F, or the wrong units?)");
-    p.store(&start.xyz[3 * static_cast<size_t>(v)]);
-  }
   res.before_distance = measure_surface_distance(start, geometry);
   res.times.add("prepare", sw.seconds());
 
@@ -224,8 +246,7 @@ SurfaceAdaptResult adapt_surface(const Mesh& mesh, const SurfaceAdaptOptions& op
   for (Index v = 0; v < work.vertex_capacity(); ++v)
     if (run.old_to_new[v] != kNone) model.point(v, work.point(v)).m.store(&res.metric[6 * static_cast<size_t>(run.old_to_new[v])]);
   res.after_distance = measure_surface_distance(res.mesh, geometry);
-  if (discrete)
-    for (Index t = 0; t < res.mesh.n_triangles(); ++t) res.mesh.triangle_ref[t] = discrete->patch_ref(res.mesh.triangle_ref[t]);
+  setup.restore_refs(res.mesh);
   res.times.add("measure", sw.seconds());
   if (!res.engine.converged) res.unmet = "the adaptation did not settle in " + std::to_string(res.engine.passes) + " passes";
   if (res.after_distance.hausdorff() > res.hausd) {
@@ -235,6 +256,58 @@ SurfaceAdaptResult adapt_surface(const Mesh& mesh, const SurfaceAdaptOptions& op
                   res.hausd);
     res.unmet += line;
   }
+  return res;
+}
+
+SurfaceHdeResult adapt_surface_hde(const Mesh& mesh, const SurfaceHdeOptions& opt) {
+  if (!(opt.length > 0) && !(opt.target >= 1)) throw InputError("hde", 0, "give --target N (elements) or --length L (in R6)");
+  if (!(opt.scale >= 0) || !std::isfinite(opt.scale)) throw InputError("--scale", 0, "must be zero or positive");
+  SurfaceHdeResult res;
+  const SurfaceSetup setup = prepare_surface(mesh, opt.surface, opt.angle_deg, opt.detect_angles, opt.mesh_source);
+  const SurfaceGeometry& geometry = *setup.geometry;
+  // h_Γ: the mean side of the bounding box (the papers' unit of the normal's weight)
+  Vec3 lo{{1e300, 1e300, 1e300}}, hi{{-1e300, -1e300, -1e300}};
+  for (Index v = 0; v < mesh.n_vertices(); ++v)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], mesh.xyz[3 * v + k]), hi[k] = std::max(hi[k], mesh.xyz[3 * v + k]);
+  res.weight = opt.scale * ((hi[0] - lo[0]) + (hi[1] - lo[1]) + (hi[2] - lo[2])) / 3.0;
+  Mesh current = setup.start;
+  const int cycles = opt.length > 0 ? 1 : std::max(1, opt.cycles);
+  for (int cycle = 0; cycle < cycles; ++cycle) {
+    // the lifted area over the current mesh, the normals from the geometry
+    double area = 0;
+    for (Index t = 0; t < current.n_triangles(); ++t) {
+      double u[2][6];
+      const Vec3 x0 = vertex(current, current.triangles[3 * t]);
+      const Vec3 n0 = geometry.normal(x0);
+      for (int k = 0; k < 2; ++k) {
+        const Vec3 x = vertex(current, current.triangles[3 * t + k + 1]);
+        const Vec3 dx = x - x0, dn = geometry.normal(x) - n0;
+        for (int c = 0; c < 3; ++c) u[k][c] = dx[c], u[k][3 + c] = res.weight * dn[c];
+      }
+      double g00 = 0, g11 = 0, g01 = 0;
+      for (int c = 0; c < 6; ++c) g00 += u[0][c] * u[0][c], g11 += u[1][c] * u[1][c], g01 += u[0][c] * u[1][c];
+      area += 0.5 * std::sqrt(std::fmax(0.0, g00 * g11 - g01 * g01));
+    }
+    res.lifted_area = area;
+    if (opt.length > 0) res.length = opt.length;
+    else if (cycle == 0) res.length = std::sqrt(4.0 * area / (std::sqrt(3.0) * opt.target));
+    else res.length *= std::sqrt(static_cast<double>(res.cycle_elements.back()) / opt.target);
+    SurfaceMesh work = SurfaceMesh::from_mesh(current);
+    SurfaceEmbeddingModel model(geometry, res.weight, res.length);
+    BoundaryOptions bo{opt.angle_deg, opt.detect_angles, 0.01};
+    bo.surface = &geometry;
+    AdaptOptions<2, 3> ao = driver_options<2, 3>(bo, opt.log, opt.check_each_phase);
+    EngineRun run = run_engine(
+        work, model, [&](Index, const Vec3& x) { return model.make(x, SurfacePoint{}); }, ao, false);
+    res.engine = run.engine;
+    res.after = run.after;
+    current = std::move(run.mesh);
+    res.cycle_elements.push_back(current.n_triangles());
+  }
+  res.distance = measure_surface_distance(current, geometry);
+  setup.restore_refs(current);
+  res.mesh = std::move(current);
+  if (!res.engine.converged) res.unmet = "the adaptation did not settle in " + std::to_string(res.engine.passes) + " passes";
   return res;
 }
 

@@ -63,6 +63,39 @@ struct SurfaceAdaptResult {
 
 SurfaceAdaptResult adapt_surface(const Mesh& mesh, const SurfaceAdaptOptions& options);
 
+/// HDE in R⁶ (`aniso hde SURF.mesh [--surface F] (--target N | --length L) [--scale s]`): the
+/// surface lifted to (x, y, z, s·h_Γ·n) made uniform there (model/surface_embedding_model.hpp),
+/// with L from the target count: L = sqrt(4 A / (√3 N)), A the lifted area, corrected on each
+/// cycle by sqrt(obtained / asked).
+struct SurfaceHdeOptions {
+  std::string surface;  ///< as SurfaceAdaptOptions::surface
+  /// s. 0.5 by default: on the torus R = 1, r = 0.25 at N = 8000 the measured Hausdorff distance
+  /// was 1.37e-3 (s 0.25), 1.62e-3 (0.5), 2.14e-3 (1), 2.67e-3 (2): the lift stretches the
+  /// triangles as κ₁/κ₂, more than the sqrt(κ₁/κ₂) a Hausdorff bound asks, so a moderate s is
+  /// best for distance; a larger s gives the stronger anisotropy of the papers' pictures.
+  double scale = 0.5;
+  double target = 0;    ///< N (when length is 0)
+  double length = 0;    ///< L when > 0
+  int cycles = 3;
+  double angle_deg = 45.0;
+  bool detect_angles = true;
+  bool check_each_phase = false;
+  std::string mesh_source = "input mesh";
+  Log log;
+};
+
+struct SurfaceHdeResult {
+  Mesh mesh;
+  MeshSummary after;  ///< lengths and quality in R⁶ (over L)
+  double weight = 0, length = 0, lifted_area = 0;  ///< s·h_Γ, L, A
+  AdaptResult engine;
+  SurfaceDistance distance;  ///< to the geometry
+  std::vector<Index> cycle_elements;
+  std::string unmet;
+};
+
+SurfaceHdeResult adapt_surface_hde(const Mesh& mesh, const SurfaceHdeOptions& options);
+
 class SurfaceGeometry;
 /// (The triangle refs of `mesh` name the geometry's patches, see SurfaceGeometry::project.)
 SurfaceDistance measure_surface_distance(const Mesh& mesh, const SurfaceGeometry& surface);

@@ -171,5 +171,29 @@ TEST(AdaptSurface, DiscreteCylinderKeepsItsRimsAndFlatCaps) {
   }
 }
 
+TEST(SurfaceHde, TheCountItWasAskedAndCloserThanAUniformMeshOfThatCount) {
+  SurfaceHdeOptions o;
+  o.surface = kTorus;
+  o.target = 3000;
+  o.log.verbosity = 0;
+  o.check_each_phase = true;
+  const Mesh start = torus_surface(1.0, 0.25, 64, 16);
+  const SurfaceHdeResult r = adapt_surface_hde(start, o);
+  EXPECT_TRUE(r.unmet.empty()) << r.unmet;
+  EXPECT_NEAR(r.mesh.n_triangles(), 3000, 0.15 * 3000);
+  EXPECT_NO_THROW(validate_surface(r.mesh, "out"));
+  EXPECT_TRUE(is_closed_surface(r.mesh));
+  EXPECT_GT(r.after.in_band, 0.95);
+  // s = 0: the lift is the surface itself, the mesh uniform; the normals' weight does better
+  o.scale = 0;
+  o.check_each_phase = false;
+  const SurfaceHdeResult uniform = adapt_surface_hde(start, o);
+  EXPECT_NEAR(uniform.mesh.n_triangles(), 3000, 0.15 * 3000);
+  EXPECT_LT(r.distance.hausdorff(), 0.9 * uniform.distance.hausdorff())
+      << r.distance.hausdorff() << " vs " << uniform.distance.hausdorff();
+  o.target = 0;
+  EXPECT_THROW(adapt_surface_hde(start, o), InputError);
+}
+
 }  // namespace
 }  // namespace aniso
