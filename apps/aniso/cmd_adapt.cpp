@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "adapt/adapt_parametric.hpp"
 #include "adapt/adapt_surface.hpp"
 #include "adapt/adapt_to_metric.hpp"
 #include "cli.hpp"
@@ -36,7 +37,66 @@ struct AdaptArgs {
   std::string surface;       // --surface: the exact geometry of a surface mesh (implicit F = 0)
   double hausd_rel = 1e-3;   // --hausd-rel: a surface's bound relative to its bounding-box diagonal
   bool hausd_given = false;
+  std::string parametric;      // --parametric "X; Y; Z" (of u, v)
+  std::vector<double> domain;  // --domain u0 u1 v0 v1
 };
+
+/// aniso adapt --parametric "X; Y; Z" --domain u0 u1 v0 v1: the parameter rectangle meshed to
+/// the surface's metric, mapped to R³ (adapt_parametric.hpp).
+int run_adapt_parametric(AdaptArgs& a) {
+  Stopwatch total;
+  if (!a.input.empty() || !a.metric.empty() || a.hsiz > 0 || a.optim || !a.svg.empty())
+    throw InputError("--parametric", 0, "the parametric route makes its own start mesh: no input mesh, --metric, --hsiz, --optim or --svg");
+  if (a.domain.size() != 4) throw InputError("--domain", 0, "give u0 u1 v0 v1");
+  ParametricOptions po;
+  split_parametric(a.parametric, po);
+  po.u0 = a.domain[0];
+  po.u1 = a.domain[1];
+  po.v0 = a.domain[2];
+  po.v1 = a.domain[3];
+  po.hausd = a.hausd_given ? a.opt.hausd : 0;
+  po.hausd_rel = a.hausd_rel;
+  po.hmin = a.opt.hmin;
+  po.hmax = a.opt.hmax;
+  po.iso = a.h.iso;
+  po.split_length = a.opt.split_length;
+  po.check_each_phase = a.check;
+  po.log = a.opt.log;
+  if (a.output.empty()) throw InputError("--parametric", 0, "give the output mesh (-o OUT.mesh)");
+  check_output_path(a.output, {".mesh", ".meshb", ".msh", ".vtu"});
+  if (!a.vtu.empty()) check_output_path(a.vtu, {".vtu"});
+  const ParametricResult r = adapt_parametric(po);
+  OutputBatch batch;
+  write_mesh(batch.add(a.output), r.mesh);
+  if (!a.vtu.empty()) write_vtu(batch.add(a.vtu), r.mesh, {}, {});
+  batch.commit();
+  const SurfaceDistance& d = r.distance;
+  if (a.json) {
+    nlohmann::json j;
+    j["output"] = a.output;
+    j["parametric"] = a.parametric;
+    j["hausd"] = r.hausd;
+    j["after"] = summary_json(r.after);
+    j["distance"] = {{"to_surface_max", d.to_surface_max}, {"to_surface_mean", d.to_surface_mean},
+                     {"to_mesh_max", d.to_mesh_max}, {"hausdorff", d.hausdorff()},
+                     {"normal_angle_max_deg", d.normal_angle_max_deg}};
+    j["seconds_total"] = total.seconds();
+    j["targets_met"] = r.unmet.empty();
+    if (!r.unmet.empty()) j["unmet"] = r.unmet;
+    std::printf("%s\n", j.dump().c_str());
+  } else if (a.verbose >= 1) {
+    std::printf("parametric  (%s) on [%g, %g] x [%g, %g], Hausdorff bound %.3g\n%s", a.parametric.c_str(), po.u0, po.u1, po.v0,
+                po.v1, r.hausd, r.after.text("output " + a.output + " (lengths and quality in the parameter plane's metric)").c_str());
+    std::printf("  distance     to the surface max %.3g mean %.3g, surface to mesh max %.3g; normals within %.1f deg\n",
+                d.to_surface_max, d.to_surface_mean, d.to_mesh_max, d.normal_angle_max_deg);
+    std::printf("  time         %.3fs\n", total.seconds());
+  }
+  if (!r.unmet.empty()) {
+    std::fprintf(stderr, "aniso: targets not fully met: %s\n", r.unmet.c_str());
+    return kUnmet;
+  }
+  return kDone;
+}
 
 /// aniso adapt SURFACE.mesh --surface F: a surface mesh to its curvature metric (adapt_surface.hpp).
 int run_adapt_surface(AdaptArgs& a, const Mesh& in) {
@@ -224,6 +284,10 @@ std::vector<double> run_metric(const AdaptArgs& a, const Mesh& in, std::string* 
 
 int run_adapt(AdaptArgs& a) {
   if (a.defaults) return print_defaults();
+  if (!a.parametric.empty()) {
+    check_size_options(a);
+    return run_adapt_parametric(a);
+  }
   if (a.input.empty()) throw InputError("adapt", 0, "give the input mesh (aniso adapt IN.mesh ...)");
   check_size_options(a);
   a.opt.insert = !a.noinsert;
@@ -340,6 +404,9 @@ Command add_adapt(CLI::App& root) {
   app->add_flag("--noswap", args->noswap, "no edge or face swapped (MMG's -noswap)");
   app->add_flag("--nomove", args->nomove, "no vertex moved (MMG's -nomove)");
   app->add_flag("--nosurf", args->nosurf, "the boundary kept as it is: no boundary vertex or facet changed (MMG's -nosurf)");
+  app->add_option("--parametric", args->parametric,
+                  "a parametric surface \"X; Y; Z\" of u, v, meshed in its parameter plane (no input mesh; with --domain)");
+  app->add_option("--domain", args->domain, "--parametric: the parameter rectangle u0 u1 v0 v1")->expected(4);
   app->add_flag("--defaults", args->defaults, "print the parameters' defaults and exit (MMG's -val)");
   add_hessian_options(app, args->h, false);
   app->footer(

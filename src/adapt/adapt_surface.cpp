@@ -6,6 +6,7 @@
 
 #include "adapt/driver.hpp"
 #include "adapt/discrete_surface.hpp"
+#include "adapt/refine_deviation.hpp"
 #include "adapt/run.hpp"
 #include "adapt/surface_geometry.hpp"
 #include "core/error.hpp"
@@ -31,34 +32,13 @@ double bounding_diagonal(const Mesh& m) {
 
 Vec3 vertex(const Mesh& m, Index v) { return Vec3::load(&m.xyz[3 * static_cast<size_t>(v)]); }
 
-/// How far triangle c strays from the surface: the largest distance of its samples (the
-/// barycentric grid of step 1/6 and the centroid; the vertices lie on the surface), the best of
-/// them refined by a compass search in barycentric coordinates (steps 1/12 … 1/96), and the
-/// maximum of the quadratic through its edges' midpoint deviations, e(λ) = 4 Σ λ_i λ_j s_ij
-/// (signed: a saddle's deviations cancel in part), on a grid of step 1/24. The grid alone missed
-/// the continuous maximum by 1–5% on long thin triangles (measured from the surface back).
+/// How far triangle c strays from the surface: the largest distance over the triangle
+/// (triangle_max), and the maximum of the quadratic through its edges' midpoint deviations,
+/// e(λ) = 4 Σ λ_i λ_j s_ij (signed: a saddle's deviations cancel in part), on a grid of step 1/24.
 double triangle_deviation(const SurfaceMesh& m, Index c, const SurfaceGeometry& f) {
   const Vec3 x[3] = {m.point(m.cell(c)[0]), m.point(m.cell(c)[1]), m.point(m.cell(c)[2])};
   const int patch = m.cref[c];
-  auto at = [&](double l1, double l2) { return (1.0 - l1 - l2) * x[0] + l1 * x[1] + l2 * x[2]; };
-  double l1 = 1.0 / 3.0, l2 = 1.0 / 3.0;
-  double worst = f.distance(at(l1, l2), patch);
-  constexpr int kSteps = 6;
-  for (int i = 0; i <= kSteps; ++i)
-    for (int j = 0; i + j <= kSteps; ++j) {
-      if (i == kSteps || j == kSteps || i + j == 0) continue;
-      const double d = f.distance(at(double(i) / kSteps, double(j) / kSteps), patch);
-      if (d > worst) worst = d, l1 = double(i) / kSteps, l2 = double(j) / kSteps;
-    }
-  for (double h = 1.0 / 12; h > 1.0 / 100; h *= 0.5) {
-    const double moves[6][2] = {{h, 0}, {-h, 0}, {0, h}, {0, -h}, {h, -h}, {-h, h}};
-    for (const auto& mv : moves) {
-      const double a = l1 + mv[0], b = l2 + mv[1];
-      if (a < 0 || b < 0 || a + b > 1) continue;
-      const double d = f.distance(at(a, b), patch);
-      if (d > worst) worst = d, l1 = a, l2 = b;
-    }
-  }
+  double worst = triangle_max([&](double l1, double l2) { return f.distance((1.0 - l1 - l2) * x[0] + l1 * x[1] + l2 * x[2], patch); });
   auto signed_distance = [&](const Vec3& y) { return f.signed_distance(y, patch); };
   const double s01 = signed_distance(0.5 * (x[0] + x[1])), s12 = signed_distance(0.5 * (x[1] + x[2])),
                s20 = signed_distance(0.5 * (x[2] + x[0]));
@@ -69,43 +49,6 @@ double triangle_deviation(const SurfaceMesh& m, Index c, const SurfaceGeometry& 
       worst = std::max(worst, std::fabs(4.0 * (o * a * s01 + a * b * s12 + b * o * s20)));
     }
   return worst;
-}
-
-/// The guarantee after the metric's work: rounds of splits of the longest edge of every triangle
-/// that strays more than `hausd` from the surface, until none does (or a round changes nothing).
-/// The curvature metric sizes the mesh so that only the largest of its triangles stray (those
-/// with all three edges near the band's top): this makes the bound hold everywhere, measured,
-/// at a few percent more triangles instead of a smaller size everywhere. Returns the splits.
-long refine_to_hausdorff(Engine<2, MetricModel<2, 3>>& eng, const SurfaceGeometry& f, double hausd) {
-  SurfaceMesh& m = eng.mesh();
-  long total = 0;
-  std::vector<std::pair<Index, Index>> edges;
-  std::uint32_t since = 0;  // the first round looks at every triangle, the next at the new ones
-  for (int round = 0; round < 8; ++round) {
-    edges.clear();
-    const std::uint32_t now = m.next_stamp();
-    for (Index c = 0; c < m.cell_capacity(); ++c) {
-      if (!m.alive_cell(c) || !m.changed_since(c, since) || triangle_deviation(m, c, f) <= hausd) continue;
-      const Index* p = m.cell(c);
-      int longest = 0;
-      double best = -1;
-      for (int e = 0; e < 3; ++e) {
-        const double l = eng.length(p[Simplex<2>::kEdge[e][0]], p[Simplex<2>::kEdge[e][1]]);
-        if (l > best) best = l, longest = e;
-      }
-      const Index a = p[Simplex<2>::kEdge[longest][0]], b = p[Simplex<2>::kEdge[longest][1]];
-      edges.push_back({std::min(a, b), std::max(a, b)});
-    }
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-    long done = 0;
-    for (const auto& e : edges)
-      if (m.find_edge(e.first, e.second) != kNone && eng.split_edge(e.first, e.second) == OpResult::kApplied) ++done;
-    total += done;
-    since = now;
-    if (done == 0) break;
-  }
-  return total;
 }
 
 }  // namespace
@@ -228,8 +171,12 @@ SurfaceAdaptResult adapt_surface(const Mesh& mesh, const SurfaceAdaptOptions& op
   for (const auto& p : run.engine.times.phases()) res.times.add(p.first, p.second);
   sw.restart();
   {
+    // The curvature metric sizes the mesh so that only its largest triangles stray (those with
+    // three edges near the band's top): splitting those makes the bound hold everywhere,
+    // measured, at a few percent more triangles instead of a smaller size everywhere.
     Engine<2, MetricModel<2, 3>> eng(work, model, ao.engine);
-    if (refine_to_hausdorff(eng, geometry, res.hausd) > 0) {
+    auto deviation = [&](Index c) { return triangle_deviation(work, c, geometry); };
+    if (refine_to_deviation(eng, deviation, res.hausd) > 0) {
       run.after = summarize(work, model);
       run.mesh = work.to_mesh(&run.old_to_new);
     }
