@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "adapt/adapt_surface.hpp"
 #include "adapt/adapt_to_metric.hpp"
 #include "cli.hpp"
 #include "core/error.hpp"
@@ -21,9 +22,41 @@ namespace {
 struct StatsArgs {
   std::string input, metric;
   double h = std::numeric_limits<double>::infinity();
+  std::string surface;  // a surface mesh: also its distance to F = 0
   bool json = false;
   int verbose = 1;
 };
+
+/// A surface mesh: lengths and quality (Euclidean, or in its 3×3 metric), its area, and with
+/// --surface its distance to F = 0 both ways.
+int surface_stats(const StatsArgs& a, const Mesh& mesh, const std::vector<double>& metric, const std::string& source) {
+  const MeshSummary s = summarize_surface(mesh, metric, a.input);
+  double area = 0;
+  for (Index t = 0; t < mesh.n_triangles(); ++t) {
+    const Vec3 p = Vec3::load(mesh.point(mesh.triangles[3 * t])), q = Vec3::load(mesh.point(mesh.triangles[3 * t + 1])),
+               r = Vec3::load(mesh.point(mesh.triangles[3 * t + 2]));
+    area += 0.5 * norm(cross(q - p, r - p));
+  }
+  SurfaceDistance d;
+  if (!a.surface.empty()) d = surface_distance_to(mesh, a.surface);
+  if (a.json) {
+    nlohmann::json j = summary_json(s);
+    j["area"] = area;
+    j["metric"] = metric.empty() ? "euclidean" : source;
+    if (!a.surface.empty())
+      j["distance"] = {{"to_surface_max", d.to_surface_max}, {"to_surface_mean", d.to_surface_mean},
+                       {"to_mesh_max", d.to_mesh_max}, {"hausdorff", d.hausdorff()},
+                       {"normal_angle_max_deg", d.normal_angle_max_deg}};
+    std::printf("%s\n", j.dump().c_str());
+  } else {
+    std::printf("metric  %s\n%s", source.c_str(), s.text(a.input + " (a surface)").c_str());
+    std::printf("  area         %.12g\n", area);
+    if (!a.surface.empty())
+      std::printf("  distance     to %s: max %.3g mean %.3g, surface to mesh max %.3g; normals within %.1f deg\n",
+                  a.surface.c_str(), d.to_surface_max, d.to_surface_mean, d.to_mesh_max, d.normal_angle_max_deg);
+  }
+  return kDone;
+}
 
 int run_stats(const StatsArgs& a) {
   Log log;
@@ -39,10 +72,9 @@ int run_stats(const StatsArgs& a) {
   const bool euclidean = used.empty() && !std::isfinite(a.h);
   const std::string source = euclidean ? "none (Euclidean lengths and quality)" : used.empty() ? "--hmax " + number(a.h) : used;
   const bool volume = mesh.dim == 3 && mesh.n_tetrahedra() > 0;
-  if (!volume && mesh.dim != 2)
-    throw InputError(a.input, 0, mesh.dim == 3 && mesh.n_triangles() > 0
-                                     ? "a surface mesh (triangles in space): stats measure planar triangle meshes and tetrahedral meshes"
-                                     : "stats need a planar triangle mesh or a tetrahedral mesh");
+  if (!volume && mesh.dim == 3 && mesh.n_triangles() > 0) return surface_stats(a, mesh, euclidean ? std::vector<double>() : metric, source);
+  if (!volume && mesh.dim != 2) throw InputError(a.input, 0, "stats need a planar triangle mesh, a surface mesh or a tetrahedral mesh");
+  if (!a.surface.empty()) throw InputError("--surface", 0, "for surface meshes");
   // Both summaries first validate the mesh (check_mesh: exact orientation, at most two cells
   // per facet): an inverted, degenerate or non-manifold mesh is refused with exit 2.
   const MeshSummary s = summarize_with_metric(mesh, metric);
@@ -74,6 +106,7 @@ Command add_stats(CLI::App& root) {
   app->add_option("input", args->input, "mesh (.mesh, .meshb, .msh)")->required();
   app->add_option("--metric", args->metric, "metric at the vertices (default: IN.solb, then IN.sol)");
   app->add_option("--hmax", args->h, "measure against the isotropic size H when there is no metric");
+  app->add_option("--surface", args->surface, "a surface mesh: also its distance to the implicit surface F(x, y, z) = 0");
   app->add_flag("--json", args->json, "print one JSON object");
   app->add_option("-v,--verbose", args->verbose, "verbosity: -1 only the result, 0 and up also warnings");
   return {app, [args] { return run_stats(*args); }};

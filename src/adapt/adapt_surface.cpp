@@ -258,4 +258,26 @@ SurfaceHdeResult adapt_surface_hde(const Mesh& mesh, const SurfaceHdeOptions& op
   return res;
 }
 
+MeshSummary summarize_surface(const Mesh& mesh, const std::vector<double>& metric, const std::string& source) {
+  validate_surface(mesh, source);
+  const SurfaceMesh m = SurfaceMesh::from_mesh(mesh);
+  AnalyticMetric<3> identity([](const Vec3&) {
+    Sym3 s;
+    s(0, 0) = s(1, 1) = s(2, 2) = 1.0;
+    return s;
+  });
+  MetricModel<2, 3> model(identity);
+  for (Index v = 0; v < mesh.n_vertices(); ++v) {
+    const Vec3 x = vertex(mesh, v);
+    model.store(v, metric.empty() ? model.make(x, MetricPoint<3>{})
+                                  : MetricPoint<3>::with_metric(x, Sym3::load(&metric[6 * static_cast<size_t>(v)])));
+  }
+  return summarize(m, model);
+}
+
+SurfaceDistance surface_distance_to(const Mesh& mesh, const std::string& surface) {
+  const ImplicitSurface f(Expression::parse(surface));
+  return measure_surface_distance(mesh, f);
+}
+
 }  // namespace aniso

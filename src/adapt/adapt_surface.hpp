@@ -96,6 +96,15 @@ struct SurfaceHdeResult {
 
 SurfaceHdeResult adapt_surface_hde(const Mesh& mesh, const SurfaceHdeOptions& options);
 
+/// The summary of a surface mesh against vertex metrics (3×3, Medit order; empty: Euclidean
+/// lengths and the isotropic quality 4√3 A / Σ l²), as `aniso stats` prints it. The mesh is
+/// validated first (validate_surface).
+MeshSummary summarize_surface(const Mesh& mesh, const std::vector<double>& metric, const std::string& source);
+
+/// The distance of a surface mesh to the implicit surface F = 0, both ways (as the adaptation
+/// measures it).
+SurfaceDistance surface_distance_to(const Mesh& mesh, const std::string& surface);
+
 class SurfaceGeometry;
 /// (The triangle refs of `mesh` name the geometry's patches, see SurfaceGeometry::project.)
 SurfaceDistance measure_surface_distance(const Mesh& mesh, const SurfaceGeometry& surface);
