@@ -114,8 +114,13 @@ int run_adapt_surface(AdaptArgs& a, const Mesh& in) {
   so.check_each_phase = a.check;
   so.mesh_source = a.input;
   so.log = a.opt.log;
-  if (!a.metric.empty() || a.hsiz > 0 || a.optim || !a.svg.empty())
-    throw InputError(a.input, 0, "a surface mesh is adapted to its curvature metric: --metric, --hsiz, --optim and --svg are not for surfaces yet");
+  if (a.hsiz > 0 || a.optim || !a.svg.empty())
+    throw InputError(a.input, 0, "a surface mesh is adapted to its curvature metric (and --metric): --hsiz, --optim and --svg are not for surfaces");
+  if (!a.metric.empty()) {
+    std::string used;
+    so.metric = load_metric(in, a.input, a.metric, a.opt.hmax, a.opt.log, &used);
+    check_output_is_not_input(a.output, a.metric);
+  }
   SurfaceAdaptResult r = adapt_surface(in, so);
   OutputBatch batch;
   write_mesh_with_metric(batch.add(a.output), r.mesh, r.metric);

@@ -12,6 +12,9 @@
 #include "core/error.hpp"
 #include "mesh/surface_check.hpp"
 #include "metric/curvature_metric.hpp"
+#include "metric/intersect.hpp"
+#include "metric/log_euclidean.hpp"
+#include "metric/spd.hpp"
 #include "model/metric_field.hpp"
 #include "model/metric_model.hpp"
 #include "model/surface_embedding_model.hpp"
@@ -152,7 +155,34 @@ SurfaceAdaptResult adapt_surface(const Mesh& mesh, const SurfaceAdaptOptions& op
   co.hmin = opt.hmin;
   co.hmax = std::isfinite(opt.hmax) ? opt.hmax : 0.1 * diagonal;
   co.iso = opt.iso;
-  AnalyticMetric<3> field([&](const Vec3& x) { return curvature_metric(geometry.curvature(x), co); });
+  // a user's metric: its logarithms at the input's vertices, read through a locator of the input
+  // (the discrete geometry itself, or one made for it when the geometry is exact)
+  std::vector<Sym3> logs;
+  std::unique_ptr<DiscreteSurface> own_locator;
+  const DiscreteSurface* locator = setup.discrete;
+  if (!opt.metric.empty()) {
+    if (opt.metric.size() != 6 * static_cast<size_t>(mesh.n_vertices()))
+      throw InputError(opt.mesh_source, 0, "the metric has " + std::to_string(opt.metric.size() / 6) + " tensors for " +
+                                               std::to_string(mesh.n_vertices()) + " vertices");
+    for (Index v = 0; v < mesh.n_vertices(); ++v) {
+      const Sym3 m = Sym3::load(&opt.metric[6 * static_cast<size_t>(v)]);
+      if (!is_spd(m)) throw InputError(opt.mesh_source, 0, "metric at vertex " + std::to_string(v + 1) + " is not SPD");
+      logs.push_back(metric_log(m));
+    }
+    if (!locator) {
+      own_locator = std::make_unique<DiscreteSurface>(mesh, opt.angle_deg, opt.detect_angles);
+      locator = own_locator.get();
+    }
+  }
+  AnalyticMetric<3> field([&](const Vec3& x) {
+    const Sym3 curvature = curvature_metric(geometry.curvature(x), co);
+    if (logs.empty()) return curvature;
+    double w[3];
+    const Index t = locator->locate(x, w);
+    Sym3 l;
+    for (int k = 0; k < 3; ++k) l = l + w[k] * logs[locator->vertex_of(t, k)];
+    return intersect_metrics(metric_exp(l), curvature);
+  });
   res.before_distance = measure_surface_distance(start, geometry);
   res.times.add("prepare", sw.seconds());
 

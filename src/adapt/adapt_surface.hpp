@@ -32,6 +32,10 @@ struct SurfaceAdaptOptions {
   double hmax = std::numeric_limits<double>::infinity();  ///< inf: a tenth of the diagonal
   bool iso = false;
   double split_length = 1.4142135623730951;  ///< as AdaptToMetricOptions::split_length
+  /// A metric at the input's vertices (3×3, Medit order; SPD), or empty: intersected with the
+  /// curvature metric (the bound holds whatever the metric), interpolated log-Euclidean over the
+  /// nearest input triangle. Its sizes are read in the tangent plane.
+  std::vector<double> metric;
   double angle_deg = 45.0;
   bool detect_angles = true;
   bool check_each_phase = false;

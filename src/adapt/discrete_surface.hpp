@@ -33,6 +33,14 @@ class DiscreteSurface final : public SurfaceGeometry {
   Vec3 normal(const Vec3& x) const override;
   SurfaceCurvature curvature(const Vec3& x) const override;
   bool holds_curves() const override { return false; }
+  /// The input triangle nearest x (within `patch` when ≥ 0) and the barycentric coordinates
+  /// of the nearest point on it: what a field given at the input's vertices is read with.
+  Index locate(const Vec3& x, double w[3], int patch = -1) const {
+    const Hit h = nearest(x, patch);
+    for (int k = 0; k < 3; ++k) w[k] = h.w[k];
+    return h.tri;
+  }
+  Index vertex_of(Index t, int k) const { return tri_[3 * t + k]; }
   Index n_triangles() const { return static_cast<Index>(tri_.size() / 3); }
   /// The patch of input triangle t: the triangles reachable from it across smooth edges (a
   /// ridge bounds a patch). The working mesh carries patches as its triangle refs, so that a

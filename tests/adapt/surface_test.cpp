@@ -195,5 +195,32 @@ TEST(SurfaceHde, TheCountItWasAskedAndCloserThanAUniformMeshOfThatCount) {
   EXPECT_THROW(adapt_surface_hde(start, o), InputError);
 }
 
+TEST(AdaptSurface, AUsersMetricIsIntersectedWithTheCurvatureMetric) {
+  const Mesh start = torus_surface(1.0, 0.25, 64, 16);
+  SurfaceAdaptOptions o;
+  o.surface = kTorus;
+  o.hausd = 3e-3;
+  o.log.verbosity = 0;
+  // size 0.03 where x > 0 (finer than the bound asks), 1 elsewhere (coarser: the bound rules)
+  for (Index v = 0; v < start.n_vertices(); ++v) {
+    const double h = start.point(v)[0] > 0 ? 0.03 : 1.0;
+    Sym3 m;
+    m(0, 0) = m(1, 1) = m(2, 2) = 1 / (h * h);
+    o.metric.insert(o.metric.end(), m.m.begin(), m.m.end());
+  }
+  const SurfaceAdaptResult r = adapt_surface(start, o);
+  EXPECT_TRUE(r.unmet.empty()) << r.unmet;
+  EXPECT_LE(r.after_distance.hausdorff(), 3e-3);
+  Index fine = 0, coarse = 0;
+  for (Index t = 0; t < r.mesh.n_triangles(); ++t) {
+    double cx = 0;
+    for (int k = 0; k < 3; ++k) cx += r.mesh.point(r.mesh.triangles[3 * t + k])[0];
+    (cx > 0 ? fine : coarse) += 1;
+  }
+  EXPECT_GT(fine, 4 * coarse) << fine << " " << coarse;
+  o.metric[0] = -1;  // not SPD
+  EXPECT_THROW(adapt_surface(start, o), InputError);
+}
+
 }  // namespace
 }  // namespace aniso
