@@ -7,6 +7,7 @@
 #include "adapt/adapt_to_metric.hpp"
 #include "cli.hpp"
 #include "io/mesh_io.hpp"
+#include "io/surface_picture.hpp"
 #include "io/svg.hpp"
 
 namespace aniso::cli {
@@ -14,7 +15,7 @@ namespace aniso::cli {
 namespace {
 struct RenderArgs {
   std::string input, metric, output, field;
-  std::vector<double> window;
+  std::vector<double> window, view;
   int width = 1000;
   int verbose = 1;
 };
@@ -34,7 +35,21 @@ int run_render(const RenderArgs& a) {
   check_output_path(a.output, {".svg", ".png"});  // before any work
   check_output_is_not_input(a.output, a.input);
   const Mesh mesh = load_mesh(a.input, log);
-  if (mesh.dim != 2) throw InputError(a.input, 0, "render draws planar meshes only");
+  if (mesh.dim == 3 && mesh.n_tetrahedra() == 0 && mesh.n_triangles() > 0) {
+    // a surface: an orthographic, shaded view (PNG)
+    if (a.output.size() < 4 || a.output.substr(a.output.size() - 4) != ".png")
+      throw InputError(a.output, 0, "a surface is drawn as .png");
+    SurfaceView v;
+    v.width = a.width;
+    if (!a.view.empty()) {
+      if (a.view.size() != 2 || !std::isfinite(a.view[0] + a.view[1])) throw InputError("--view", 0, "wants AZIMUTH ELEVATION in degrees");
+      v.azimuth_deg = a.view[0];
+      v.elevation_deg = a.view[1];
+    }
+    write_surface_png(a.output, mesh, v);
+    return kDone;
+  }
+  if (mesh.dim != 2) throw InputError(a.input, 0, "render draws planar meshes and surfaces (not tetrahedra)");
   std::vector<double> quality;
   const bool have_metric = a.field.empty() && (!a.metric.empty() || !default_metric_path(a.input).empty());
   if (!a.field.empty()) {
@@ -78,7 +93,7 @@ int run_render(const RenderArgs& a) {
 
 Command add_render(CLI::App& root) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* app = root.add_subcommand("render", "draw a planar mesh as SVG or PNG, coloured by quality");
+  CLI::App* app = root.add_subcommand("render", "draw a planar mesh as SVG or PNG, coloured by quality, or a surface mesh as a shaded PNG");
   app->add_option("input", args->input, "mesh")->required();
   app->add_option("--metric", args->metric, "metric for the colours (default: IN.solb / IN.sol if present)");
   app->add_option("--field", args->field, "colour by this scalar field instead (.sol, e.g. u.sol of aniso solve)");
@@ -86,6 +101,7 @@ Command add_render(CLI::App& root) {
   app->add_option("--window", args->window, "X0 Y0 X1 Y1: draw only this rectangle of the plane (a zoom)")
       ->expected(4);
   app->add_option("--width", args->width, "pixels across the picture (default 1000)");
+  app->add_option("--view", args->view, "a surface: AZIMUTH ELEVATION of the viewer in degrees (default 30 35)")->expected(2);
   app->add_option("-v,--verbose", args->verbose, "verbosity: -1 silent, 0 warnings and errors only, 1 summary (default), 2 detail");
   return {app, [args] { return run_render(*args); }};
 }

@@ -189,7 +189,13 @@ ParametricResult adapt_parametric(const ParametricOptions& o) {
   };
   {
     Engine<2, MetricModel<2>> eng(work, model, ao.engine);
-    if (refine_to_deviation(eng, deviation, res.hausd) > 0) run.mesh = work.to_mesh(&run.old_to_new);
+    auto edge_deviation = [&](Index a, Index b) {
+      const Vec2 q = 0.5 * (work.point(a) + work.point(b));
+      const Vec3 y = 0.5 * (x.point(work.point(a)[0], work.point(a)[1]) + x.point(work.point(b)[0], work.point(b)[1]));
+      double w[2] = {q[0], q[1]};
+      return norm(y - nearest_on_surface(x, o, w, y));
+    };
+    if (refine_to_deviation(eng, deviation, edge_deviation, res.hausd) > 0) run.mesh = work.to_mesh(&run.old_to_new);
   }
   res.after = summarize(work, model);
   res.engine = run.engine;

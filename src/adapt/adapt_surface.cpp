@@ -88,7 +88,7 @@ SurfaceDistance measure_surface_distance(const Mesh& m, const SurfaceGeometry& f
                                                         vertex(m, m.triangles[3 * u + 2])));
         d.to_mesh_max = std::max(d.to_mesh_max, back);
       }
-    const Vec3 nt = cross(b - a, c - a), ns = f.normal(f.project((1.0 / 3.0) * (a + b + c), m.triangle_ref[t]));
+    const Vec3 nt = cross(b - a, c - a), ns = f.normal(f.project((1.0 / 3.0) * (a + b + c), m.triangle_ref[t]), m.triangle_ref[t]);
     const double cosine = std::clamp(std::fabs(dot(nt, ns)) / (norm(nt) * norm(ns)), 0.0, 1.0);
     d.normal_angle_max_deg = std::max(d.normal_angle_max_deg, std::acos(cosine) * 180.0 / 3.14159265358979323846);
   }
@@ -206,7 +206,10 @@ SurfaceAdaptResult adapt_surface(const Mesh& mesh, const SurfaceAdaptOptions& op
     // measured, at a few percent more triangles instead of a smaller size everywhere.
     Engine<2, MetricModel<2, 3>> eng(work, model, ao.engine);
     auto deviation = [&](Index c) { return triangle_deviation(work, c, geometry); };
-    if (refine_to_deviation(eng, deviation, res.hausd) > 0) {
+    auto edge_deviation = [&](Index a, Index b) {
+      return geometry.distance(0.5 * (work.point(a) + work.point(b)), work.cref[work.find_edge(a, b)]);
+    };
+    if (refine_to_deviation(eng, deviation, edge_deviation, res.hausd) > 0) {
       run.after = summarize(work, model);
       run.mesh = work.to_mesh(&run.old_to_new);
     }

@@ -36,15 +36,15 @@ class SurfaceGeometry {
   /// The point of the surface nearest x, for an x near it (a split point, a moved vertex); with
   /// a patch (≥ 0: a triangle ref of the working mesh, see DiscreteSurface), on that patch only.
   virtual Vec3 project(const Vec3& x, int patch = -1) const = 0;
-  /// The unit normal at a point x of the surface.
-  virtual Vec3 normal(const Vec3& x) const = 0;
+  /// The unit normal at a point x of the surface (of `patch` when ≥ 0).
+  virtual Vec3 normal(const Vec3& x, int patch = -1) const = 0;
   /// Principal curvatures and directions at a point x of the surface.
   virtual SurfaceCurvature curvature(const Vec3& x) const = 0;
   /// |x − project(x)|, signed: positive on the side the normal points to.
   double signed_distance(const Vec3& x, int patch = -1) const {
     const Vec3 p = project(x, patch);
     const double d = norm(x - p);
-    return dot(x - p, normal(p)) < 0 ? -d : d;
+    return dot(x - p, normal(p, patch)) < 0 ? -d : d;
   }
   double distance(const Vec3& x, int patch = -1) const { return norm(x - project(x, patch)); }
   /// Whether ridge and border points go onto it too: an exact surface holds its curves; a

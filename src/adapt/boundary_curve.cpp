@@ -194,7 +194,7 @@ void BoundaryRules<2, A>::make_ridges() {
 template <int A>
 Vec3 BoundaryRules<2, A>::surface_normal(Index v) const {
   if constexpr (A == 3) {
-    if (opt_.surface) return opt_.surface->normal(m_.point(v));
+    if (opt_.surface) return opt_.surface->normal(m_.point(v), m_.cref[m_.v2c[v]]);
     m_.gather_ball(v, ball_);
     Vec3 n{};
     for (Index c : ball_.cells) {

@@ -355,8 +355,8 @@ Vec3 DiscreteSurface::project(const Vec3& x, int patch) const {
   return y;
 }
 
-Vec3 DiscreteSurface::normal(const Vec3& x) const {
-  const Hit h = nearest(x, -1);
+Vec3 DiscreteSurface::normal(const Vec3& x, int patch) const {
+  const Hit h = nearest(x, patch);
   if (h.tri == kNone) return Vec3{};
   Vec3 n{};
   for (int k = 0; k < 3; ++k) n = n + h.w[k] * Vec3::load(&corner_normal_[9 * h.tri + 3 * k]);
@@ -365,13 +365,29 @@ Vec3 DiscreteSurface::normal(const Vec3& x) const {
 
 SurfaceCurvature DiscreteSurface::curvature(const Vec3& x) const {
   const Hit h = nearest(x, -1);
+  if (h.tri == kNone) return SurfaceCurvature{};
+  SurfaceCurvature k = curvature_on(h.tri, h.w);
+  // on an edge (or a corner) of the patch: the other sides there, the more curved one wins
+  auto bend = [](const SurfaceCurvature& c) { return std::max(std::fabs(c.kappa[0]), std::fabs(c.kappa[1])); };
+  for (int e = 0; e < 3; ++e) {
+    if (h.w[(e + 2) % 3] != 0) continue;
+    const Index u = neighbour_[3 * h.tri + e];
+    if (u == kNone || patch_[u] == patch_[h.tri]) continue;
+    double w[3];
+    closest_barycentric(x, corner(u, 0), corner(u, 1), corner(u, 2), w);
+    const SurfaceCurvature other = curvature_on(u, w);
+    if (bend(other) > bend(k)) k = other;
+  }
+  return k;
+}
+
+SurfaceCurvature DiscreteSurface::curvature_on(Index t, const double w[3]) const {
   SurfaceCurvature k;
-  if (h.tri == kNone) return k;
   Sym3 s;
   Vec3 n{};
   for (int c = 0; c < 3; ++c) {
-    s = s + h.w[c] * Sym3::load(&corner_shape_[6 * (3 * h.tri + c)]);
-    n = n + h.w[c] * Vec3::load(&corner_normal_[9 * h.tri + 3 * c]);
+    s = s + w[c] * Sym3::load(&corner_shape_[6 * (3 * t + c)]);
+    n = n + w[c] * Vec3::load(&corner_normal_[9 * t + 3 * c]);
   }
   k.normal = unit(n);
   Vec3 t1 = std::fabs(k.normal[0]) < 0.6 ? Vec3{{1.0, 0.0, 0.0}} : Vec3{{0.0, 1.0, 0.0}};

@@ -15,7 +15,8 @@
 ///     (the grid alone was 84% of a run, measured);
 ///   - curvature(x): the shape operator of each input triangle from its corner normals
 ///     (Rusinkiewicz 2004: dn = S dx along its edges, least squares), averaged per vertex side,
-///     interpolated over the triangle and read in the tangent plane.
+///     interpolated over the triangle and read in the tangent plane; on a ridge, the more curved
+///     of its two sides (a flat cap's zero curvature would size the rim of a cylinder as flat).
 #include <cstdint>
 #include <vector>
 
@@ -30,7 +31,7 @@ class DiscreteSurface final : public SurfaceGeometry {
   /// false: only refs and listed edges make ridges.
   DiscreteSurface(const Mesh& mesh, double angle_deg, bool detect_angles);
   Vec3 project(const Vec3& x, int patch = -1) const override;
-  Vec3 normal(const Vec3& x) const override;
+  Vec3 normal(const Vec3& x, int patch = -1) const override;
   SurfaceCurvature curvature(const Vec3& x) const override;
   bool holds_curves() const override { return false; }
   /// The input triangle nearest x (within `patch` when ≥ 0) and the barycentric coordinates
@@ -60,6 +61,7 @@ class DiscreteSurface final : public SurfaceGeometry {
   Hit nearest_by_grid(const Vec3& x, int patch) const;
   /// The walk from triangle t (within `patch` when ≥ 0); false when it ends farther than `far` from x.
   bool walk(const Vec3& x, Index t, int patch, double far, Hit& hit) const;
+  SurfaceCurvature curvature_on(Index t, const double w[3]) const;
   Vec3 corner(Index t, int k) const { return Vec3::load(&xyz_[3 * static_cast<size_t>(tri_[3 * t + k])]); }
 
   std::vector<double> xyz_;

@@ -1,9 +1,11 @@
 #pragma once
-/// The Hausdorff guarantee after a metric's work, for any engine: rounds of splits of the
-/// longest edge (in the model) of every cell that strays more than `bound` from its surface,
-/// until none does or a round changes nothing (at most 8). `deviation(c)` measures cell c of the
-/// engine's mesh. The first round looks at every cell, the next ones at the new cells only.
-/// Returns the splits made.
+/// The Hausdorff guarantee after a metric's work, for any engine: rounds of splits of every cell
+/// that strays more than `bound` from its surface, until none does or a round changes nothing (at
+/// most 8). `deviation(c)` measures cell c of the engine's mesh; the edge split is the one whose
+/// midpoint strays most, `edge_deviation(a, b)` (the longest in the model split the wrong edge of
+/// a thin triangle along a ridge again and again: the model's length there came from the flat
+/// side). The first round looks at every cell, the next ones at the new cells only. Returns the
+/// splits made.
 #include <algorithm>
 #include <cstdint>
 #include <utility>
@@ -42,8 +44,8 @@ double triangle_max(F f) {
   return worst;
 }
 
-template <class Engine, class Deviation>
-long refine_to_deviation(Engine& eng, Deviation deviation, double bound) {
+template <class Engine, class Deviation, class EdgeDeviation>
+long refine_to_deviation(Engine& eng, Deviation deviation, EdgeDeviation edge_deviation, double bound) {
   auto& m = eng.mesh();
   long total = 0;
   std::vector<std::pair<Index, Index>> edges;
@@ -57,7 +59,7 @@ long refine_to_deviation(Engine& eng, Deviation deviation, double bound) {
       int longest = 0;
       double best = -1;
       for (int e = 0; e < 3; ++e) {
-        const double l = eng.length(p[Simplex<2>::kEdge[e][0]], p[Simplex<2>::kEdge[e][1]]);
+        const double l = edge_deviation(p[Simplex<2>::kEdge[e][0]], p[Simplex<2>::kEdge[e][1]]);
         if (l > best) best = l, longest = e;
       }
       const Index a = p[Simplex<2>::kEdge[longest][0]], b = p[Simplex<2>::kEdge[longest][1]];

@@ -20,7 +20,7 @@ Vec3 ImplicitSurface::project(const Vec3& x0, int) const {
   return x;
 }
 
-Vec3 ImplicitSurface::normal(const Vec3& x) const {
+Vec3 ImplicitSurface::normal(const Vec3& x, int) const {
   const Vec3 g = f_.eval(x.v.data()).grad3();
   const double n = norm(g);
   return n > 0 ? (1.0 / n) * g : g;

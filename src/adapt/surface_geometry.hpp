@@ -19,7 +19,7 @@ class ImplicitSurface final : public SurfaceGeometry {
  public:
   explicit ImplicitSurface(Expression f) : f_(std::move(f)) {}
   Vec3 project(const Vec3& x, int patch = -1) const override;
-  Vec3 normal(const Vec3& x) const override;
+  Vec3 normal(const Vec3& x, int patch = -1) const override;
   SurfaceCurvature curvature(const Vec3& x) const override;
   double value(const Vec3& x) const { return f_.value(x.v.data()); }
   const Expression& expression() const { return f_; }
