@@ -110,6 +110,7 @@ int run_adapt_surface(AdaptArgs& a, const Mesh& in) {
   so.iso = a.h.iso;  // --iso: with --function the Hessian's, on a surface the curvature's
   so.angle_deg = a.opt.angle_deg;
   so.split_length = a.opt.split_length;
+  if (a.hgrad_given) so.hgrad = a.opt.hgrad;
   so.detect_angles = !a.no_angle;
   so.check_each_phase = a.check;
   so.mesh_source = a.input;

@@ -12,7 +12,9 @@
 #include "core/error.hpp"
 #include "mesh/surface_check.hpp"
 #include "metric/curvature_metric.hpp"
+#include "metric/gradation.hpp"
 #include "metric/intersect.hpp"
+#include "mesh/edges.hpp"
 #include "metric/log_euclidean.hpp"
 #include "metric/spd.hpp"
 #include "model/metric_field.hpp"
@@ -155,22 +157,41 @@ SurfaceAdaptResult adapt_surface(const Mesh& mesh, const SurfaceAdaptOptions& op
   co.hmin = opt.hmin;
   co.hmax = std::isfinite(opt.hmax) ? opt.hmax : 0.1 * diagonal;
   co.iso = opt.iso;
-  // a user's metric: its logarithms at the input's vertices, read through a locator of the input
-  // (the discrete geometry itself, or one made for it when the geometry is exact)
+  // The field: the curvature metric at every point, intersected with a background on the input
+  // (interpolated log-Euclidean over the nearest input triangle) that carries what a point
+  // query cannot see: the user's metric (--metric) and the gradation. The background is the
+  // curvature metric at the input's vertices ∩ the user's, graded over the input's edges
+  // (--hgrad): next to a cylinder's rim (fine along it) the flat cap's sizes then grow by β per
+  // unit length instead of jumping to hmax (fans of needles at the rim without it).
+  std::vector<double> background;
+  if (!opt.metric.empty() && opt.metric.size() != 6 * static_cast<size_t>(mesh.n_vertices()))
+    throw InputError(opt.mesh_source, 0, "the metric has " + std::to_string(opt.metric.size() / 6) + " tensors for " +
+                                             std::to_string(mesh.n_vertices()) + " vertices");
+  const bool graded = opt.hgrad > 0;
+  if (graded || !opt.metric.empty()) {
+    background.assign(6 * static_cast<size_t>(mesh.n_vertices()), 0.0);
+    for (Index v = 0; v < mesh.n_vertices(); ++v) {
+      Sym3 m = curvature_metric(geometry.curvature(vertex(start, v)), co);
+      if (!opt.metric.empty()) {
+        const Sym3 user = Sym3::load(&opt.metric[6 * static_cast<size_t>(v)]);
+        if (!is_spd(user)) throw InputError(opt.mesh_source, 0, "metric at vertex " + std::to_string(v + 1) + " is not SPD");
+        m = intersect_metrics(user, m);
+      }
+      m.store(&background[6 * static_cast<size_t>(v)]);
+    }
+    if (graded) {
+      GradationOptions go;
+      go.beta = opt.hgrad;
+      gradate_metric_field(3, start.xyz, unique_edges(start), background, go);
+    }
+  }
   std::vector<Sym3> logs;
   std::unique_ptr<DiscreteSurface> own_locator;
   const DiscreteSurface* locator = setup.discrete;
-  if (!opt.metric.empty()) {
-    if (opt.metric.size() != 6 * static_cast<size_t>(mesh.n_vertices()))
-      throw InputError(opt.mesh_source, 0, "the metric has " + std::to_string(opt.metric.size() / 6) + " tensors for " +
-                                               std::to_string(mesh.n_vertices()) + " vertices");
-    for (Index v = 0; v < mesh.n_vertices(); ++v) {
-      const Sym3 m = Sym3::load(&opt.metric[6 * static_cast<size_t>(v)]);
-      if (!is_spd(m)) throw InputError(opt.mesh_source, 0, "metric at vertex " + std::to_string(v + 1) + " is not SPD");
-      logs.push_back(metric_log(m));
-    }
+  if (!background.empty()) {
+    for (Index v = 0; v < mesh.n_vertices(); ++v) logs.push_back(metric_log(Sym3::load(&background[6 * static_cast<size_t>(v)])));
     if (!locator) {
-      own_locator = std::make_unique<DiscreteSurface>(mesh, opt.angle_deg, opt.detect_angles);
+      own_locator = std::make_unique<DiscreteSurface>(start, opt.angle_deg, opt.detect_angles);
       locator = own_locator.get();
     }
   }
