@@ -77,9 +77,7 @@ int run_adapt_parametric(AdaptArgs& a) {
     j["parametric"] = a.parametric;
     j["hausd"] = r.hausd;
     j["after"] = summary_json(r.after);
-    j["distance"] = {{"to_surface_max", d.to_surface_max}, {"to_surface_mean", d.to_surface_mean},
-                     {"to_mesh_max", d.to_mesh_max}, {"hausdorff", d.hausdorff()},
-                     {"normal_angle_max_deg", d.normal_angle_max_deg}};
+    j["distance"] = distance_json(d);
     j["seconds_total"] = total.seconds();
     j["targets_met"] = r.unmet.empty();
     if (!r.unmet.empty()) j["unmet"] = r.unmet;
@@ -87,8 +85,7 @@ int run_adapt_parametric(AdaptArgs& a) {
   } else if (a.verbose >= 1) {
     std::printf("parametric  (%s) on [%g, %g] x [%g, %g], Hausdorff bound %.3g\n%s", a.parametric.c_str(), po.u0, po.u1, po.v0,
                 po.v1, r.hausd, r.after.text("output " + a.output + " (lengths and quality in the parameter plane's metric)").c_str());
-    std::printf("  distance     to the surface max %.3g mean %.3g, surface to mesh max %.3g; normals within %.1f deg\n",
-                d.to_surface_max, d.to_surface_mean, d.to_mesh_max, d.normal_angle_max_deg);
+    std::printf("%s", distance_text(d).c_str());
     std::printf("  time         %.3fs\n", total.seconds());
   }
   if (!r.unmet.empty()) {
@@ -110,6 +107,7 @@ int run_adapt_surface(AdaptArgs& a, const Mesh& in) {
   so.iso = a.h.iso;  // --iso: with --function the Hessian's, on a surface the curvature's
   so.angle_deg = a.opt.angle_deg;
   so.split_length = a.opt.split_length;
+  so.max_aspect = a.opt.max_aspect;
   if (a.hgrad_given) so.hgrad = a.opt.hgrad;
   so.detect_angles = !a.no_angle;
   so.check_each_phase = a.check;
@@ -138,9 +136,7 @@ int run_adapt_surface(AdaptArgs& a, const Mesh& in) {
     j["hausd"] = r.hausd;
     j["before"] = summary_json(r.before);
     j["after"] = summary_json(r.after);
-    j["distance"] = {{"to_surface_max", d.to_surface_max}, {"to_surface_mean", d.to_surface_mean},
-                     {"to_mesh_max", d.to_mesh_max}, {"hausdorff", d.hausdorff()},
-                     {"normal_angle_max_deg", d.normal_angle_max_deg}};
+    j["distance"] = distance_json(d);
     j["passes"] = r.engine.passes;
     j["converged"] = r.engine.converged;
     j["seconds_total"] = total.seconds();
@@ -152,8 +148,7 @@ int run_adapt_surface(AdaptArgs& a, const Mesh& in) {
     std::printf("surface  %s, Hausdorff bound %.3g%s\n%s%s", geometry.c_str(), r.hausd,
                 a.hausd_given ? "" : " (--hausd-rel times the bounding-box diagonal)", r.before.text("input " + a.input).c_str(),
                 r.after.text("output " + a.output).c_str());
-    std::printf("  distance     to the surface max %.3g mean %.3g, surface to mesh max %.3g; normals within %.1f deg\n",
-                d.to_surface_max, d.to_surface_mean, d.to_mesh_max, d.normal_angle_max_deg);
+    std::printf("%s", distance_text(d).c_str());
     std::printf("  time         %.3fs (%d passes)\n", total.seconds(), r.engine.passes);
   }
   if (!r.unmet.empty()) {

@@ -53,17 +53,14 @@ int run_hde_surface(HdeArgs& a, const Mesh& in, const Stopwatch& total) {
     j["after"] = summary_json(r.after);
     j["lift"] = {{"weight", r.weight}, {"scale", so.scale}, {"length", r.length}, {"lifted_area", r.lifted_area}};
     j["cycles"] = r.cycle_elements;
-    j["distance"] = {{"to_surface_max", d.to_surface_max}, {"to_surface_mean", d.to_surface_mean},
-                     {"to_mesh_max", d.to_mesh_max}, {"hausdorff", d.hausdorff()},
-                     {"normal_angle_max_deg", d.normal_angle_max_deg}};
+    j["distance"] = distance_json(d);
     j["seconds_total"] = total.seconds();
     j["targets_met"] = r.unmet.empty();
     std::printf("%s\n", j.dump().c_str());
   } else if (a.verbose >= 1) {
     std::printf("%s", r.after.text("output " + a.output + " (lengths and quality in R6, over L)").c_str());
     std::printf("  lift         (x, y, z, w n), w = s h = %.4g (s %.3g), L %.4g\n", r.weight, so.scale, r.length);
-    std::printf("  distance     to the surface max %.3g mean %.3g, surface to mesh max %.3g; normals within %.1f deg\n",
-                d.to_surface_max, d.to_surface_mean, d.to_mesh_max, d.normal_angle_max_deg);
+    std::printf("%s", distance_text(d).c_str());
     std::printf("  time         %.3f s\n", total.seconds());
   }
   if (!r.unmet.empty()) {

@@ -44,9 +44,7 @@ int surface_stats(const StatsArgs& a, const Mesh& mesh, const std::vector<double
     j["area"] = area;
     j["metric"] = metric.empty() ? "euclidean" : source;
     if (!a.surface.empty())
-      j["distance"] = {{"to_surface_max", d.to_surface_max}, {"to_surface_mean", d.to_surface_mean},
-                       {"to_mesh_max", d.to_mesh_max}, {"hausdorff", d.hausdorff()},
-                       {"normal_angle_max_deg", d.normal_angle_max_deg}};
+      j["distance"] = distance_json(d);
     std::printf("%s\n", j.dump().c_str());
   } else {
     std::printf("metric  %s\n%s", source.c_str(), s.text(a.input + " (a surface)").c_str());

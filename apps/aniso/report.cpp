@@ -47,4 +47,16 @@ std::string default_output_path(const std::string& input) {
   return input.substr(0, dot) + ".o" + input.substr(dot);
 }
 
+nlohmann::json distance_json(const SurfaceDistance& d) {
+  return {{"to_surface_max", d.to_surface_max}, {"to_surface_mean", d.to_surface_mean}, {"to_mesh_max", d.to_mesh_max},
+          {"hausdorff", d.hausdorff()}, {"normal_angle_max_deg", d.normal_angle_max_deg}};
+}
+
+std::string distance_text(const SurfaceDistance& d) {
+  char line[200];
+  std::snprintf(line, sizeof line, "  distance     to the surface max %.3g mean %.3g, surface to mesh max %.3g; normals within %.1f deg\n",
+                d.to_surface_max, d.to_surface_mean, d.to_mesh_max, d.normal_angle_max_deg);
+  return line;
+}
+
 }  // namespace aniso::cli

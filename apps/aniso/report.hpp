@@ -4,11 +4,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "adapt/adapt_surface.hpp"
+
 #include "adapt/adapt_to_metric.hpp"
 
 namespace aniso::cli {
 
 nlohmann::json summary_json(const MeshSummary& s);
+/// A surface's distance to its geometry (adapt, hde, stats on surfaces): the JSON object and the
+/// summary's line ("  distance     ...", with its newline).
+nlohmann::json distance_json(const SurfaceDistance& d);
+std::string distance_text(const SurfaceDistance& d);
 
 /// What an adaptation run reports, whichever engine ran (planar or volume).
 struct AdaptRun {

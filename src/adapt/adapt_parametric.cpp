@@ -156,11 +156,7 @@ ParametricResult adapt_parametric(const ParametricOptions& o) {
   }
   const double diagonal = norm(hi - lo);
   res.hausd = o.hausd > 0 ? o.hausd : o.hausd_rel * diagonal;
-  CurvatureMetricOptions co;
-  co.hausd = res.hausd;
-  co.hmin = o.hmin;
-  co.hmax = std::isfinite(o.hmax) ? o.hmax : 0.1 * diagonal;
-  co.iso = o.iso;
+  const CurvatureMetricOptions co = curvature_options(res.hausd, o.hmin, o.hmax, o.iso, diagonal);
   AnalyticMetric<2> field([&](const Vec2& p) { return parameter_metric(x, p[0], p[1], co); });
   PlanarMesh work = PlanarMesh::from_mesh(plane);
   MetricModel<2> model(field);

@@ -152,11 +152,8 @@ SurfaceAdaptResult adapt_surface(const Mesh& mesh, const SurfaceAdaptOptions& op
   const SurfaceGeometry& geometry = *setup.geometry;
   const double diagonal = setup.diagonal;
   res.hausd = opt.hausd > 0 ? opt.hausd : opt.hausd_rel * diagonal;
-  CurvatureMetricOptions co;
-  co.hausd = res.hausd;
-  co.hmin = opt.hmin;
-  co.hmax = std::isfinite(opt.hmax) ? opt.hmax : 0.1 * diagonal;
-  co.iso = opt.iso;
+  CurvatureMetricOptions co = curvature_options(res.hausd, opt.hmin, opt.hmax, opt.iso, diagonal);
+  co.max_aspect = opt.max_aspect;
   // The field: the curvature metric at every point, intersected with a background on the input
   // (interpolated log-Euclidean over the nearest input triangle) that carries what a point
   // query cannot see: the user's metric (--metric) and the gradation. The background is the

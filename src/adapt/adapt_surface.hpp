@@ -31,6 +31,7 @@ struct SurfaceAdaptOptions {
   double hmin = 0;
   double hmax = std::numeric_limits<double>::infinity();  ///< inf: a tenth of the diagonal
   bool iso = false;
+  double max_aspect = std::numeric_limits<double>::infinity();  ///< --aspect-max
   double hgrad = 1.3;  ///< gradation β of the sizes over the input (≤ 0: none); see adapt_surface.cpp
   double split_length = 1.4142135623730951;  ///< as AdaptToMetricOptions::split_length
   /// A metric at the input's vertices (3×3, Medit order; SPD), or empty: intersected with the

@@ -16,6 +16,8 @@ Sym3 curvature_metric(const SurfaceCurvature& k, const CurvatureMetricOptions& o
   if (k.kappa[0] * k.kappa[1] < 0) oo.factor *= o.saddle_factor;
   double h0 = curvature_size(k.kappa[0], oo), h1 = curvature_size(k.kappa[1], oo);
   if (o.iso) h0 = h1 = std::min(h0, h1);
+  if (h0 > o.max_aspect * h1) h0 = o.max_aspect * h1;
+  if (h1 > o.max_aspect * h0) h1 = o.max_aspect * h0;
   const double hn = std::min(h0, h1);
   Sym3 m;
   auto add = [&](const Vec3& t, double h) {

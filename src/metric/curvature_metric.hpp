@@ -35,9 +35,21 @@ struct CurvatureMetricOptions {
   double hmin = 0;
   double hmax = std::numeric_limits<double>::infinity();
   bool iso = false;
+  double max_aspect = std::numeric_limits<double>::infinity();  ///< the larger size at most this × the smaller
   double factor = 4.5;         ///< c above
   double saddle_factor = 1.4;  ///< c is multiplied by this where κ₁κ₂ < 0
 };
+
+/// The options of a bound `hausd` on a surface whose bounding box has this diagonal: hmax, when
+/// not given (not finite), a tenth of the diagonal.
+inline CurvatureMetricOptions curvature_options(double hausd, double hmin, double hmax, bool iso, double diagonal) {
+  CurvatureMetricOptions o;
+  o.hausd = hausd;
+  o.hmin = hmin;
+  o.hmax = hmax < std::numeric_limits<double>::infinity() ? hmax : 0.1 * diagonal;
+  o.iso = iso;
+  return o;
+}
 
 /// The size along a principal direction of curvature kappa.
 double curvature_size(double kappa, const CurvatureMetricOptions& options);
