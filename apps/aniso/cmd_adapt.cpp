@@ -188,7 +188,6 @@ void check_adapt_outputs(const AdaptArgs& a) {
 int run_adapt_function(AdaptArgs& a) {
   if (!a.metric.empty()) throw InputError("--metric", 0, "give --metric or --function, not both");
   const Expression f = parse_function_option(a.function);
-  if (f.depends_on(2)) throw InputError("--function", 0, "'" + f.text() + "' uses z; aniso adapt is planar");
   a.opt.log.verbosity = a.verbose;
   a.opt.detect_angles = !a.no_angle;
   a.opt.check_each_phase = a.check;
@@ -201,7 +200,6 @@ int run_adapt_function(AdaptArgs& a) {
   fo.metric = hessian_metric_options(a.h);
   if (!a.hgrad_space.empty())  // else the Hessian metric's own rule (metric space; see hessian_metric.hpp)
     fo.metric.hgrad_space = a.hgrad_space == "metric" ? GradationSpace::kMetric : GradationSpace::kMixed;
-  fo.hessian = function_hessian_options(a.h);
   fo.adapt = a.opt;
   fo.cycles = a.cycles;
   Stopwatch total;
@@ -210,7 +208,12 @@ int run_adapt_function(AdaptArgs& a) {
   const Mesh in = load_mesh(a.input, a.opt.log);
   for (const std::string& out : {a.output, sibling_sol_path(a.output), a.vtu, a.svg})
     if (!out.empty()) check_output_is_not_input(out, a.input);
-  if (in.dim != 2 || in.n_tetrahedra() > 0) throw InputError(a.input, 0, "aniso adapt --function adapts planar triangle meshes");
+  const bool volume = in.dim == 3 && in.n_tetrahedra() > 0;
+  if (!volume && (in.dim != 2 || in.n_triangles() == 0))
+    throw InputError(a.input, 0, "aniso adapt --function adapts planar triangle meshes and tetrahedral meshes");
+  if (!volume && f.depends_on(2)) throw InputError("--function", 0, "'" + f.text() + "' uses z on a planar mesh");
+  if (volume && !a.svg.empty()) throw InputError("--svg", 0, "pictures are planar: use --vtu for a tetrahedral mesh");
+  fo.hessian = function_hessian_options(a.h, volume ? 3 : 2);
   // progress on stderr, as every command's (stdout holds the result: the summary or the JSON)
   if (!a.json && a.verbose >= 1) fo.on_cycle = [](const CycleStats& s) { std::fprintf(stderr, "%s\n", cycle_line(s).c_str()); };
   FunctionAdaptResult r = adapt_to_function(in, f, fo);

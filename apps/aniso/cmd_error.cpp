@@ -29,35 +29,41 @@ int run_error(ErrorArgs& a) {
   log.verbosity = a.verbose;
   const Expression e = parse_function_option(a.function);
   const Mesh mesh = load_mesh(a.input, log);
-  if (mesh.dim != 2 || mesh.n_triangles() == 0 || mesh.n_tetrahedra() > 0)
-    throw InputError(a.input, 0, "aniso error measures planar triangle meshes");
-  if (e.depends_on(2)) throw InputError("--function", 0, "'" + e.text() + "' uses z on a planar mesh");
+  const bool volume = mesh.dim == 3 && mesh.n_tetrahedra() > 0;
+  if (!volume && (mesh.dim != 2 || mesh.n_triangles() == 0))
+    throw InputError(a.input, 0, "aniso error measures planar triangle meshes and tetrahedral meshes");
+  if (!volume && e.depends_on(2)) throw InputError("--function", 0, "'" + e.text() + "' uses z on a planar mesh");
   Stopwatch sw;
-  const InterpolationError r = interpolation_error(mesh, PlanarFunction::from_expression(e), a.opt);
-  const StretchingStats st = stretching_stats(mesh);
+  const InterpolationError r = interpolation_error(mesh, PlanarFunction::from_expression(e, volume ? 3 : 2), a.opt);
+  const StretchingStats st = volume ? StretchingStats{} : stretching_stats(mesh);  // (σ: triangles)
   const double seconds = sw.seconds();
   if (a.json) {
     nlohmann::json j;
     j["input"] = a.input;
     j["function"] = e.text();
-    j["elements"] = mesh.n_triangles();
+    j["elements"] = volume ? mesh.n_tetrahedra() : mesh.n_triangles();
     j["vertices"] = mesh.n_vertices();
     j["max"] = r.max;
     j["l2"] = r.l2;
     j["h1_semi"] = r.h1_semi;
-    j["max_at"] = {r.max_point[0], r.max_point[1]};
+    j["max_at"] = volume ? nlohmann::json{r.max_point[0], r.max_point[1], r.max_point[2]} : nlohmann::json{r.max_point[0], r.max_point[1]};
     j["samples"] = r.samples;
     j["sigma_max"] = st.max;
     j["sigma_mean"] = st.mean;
     j["seconds"] = seconds;
     std::printf("%s\n", j.dump().c_str());
   } else {
-    std::printf("%s: %ld triangles, %ld vertices\n", a.input.c_str(), static_cast<long>(mesh.n_triangles()),
-                static_cast<long>(mesh.n_vertices()));
+    std::printf("%s: %ld %s, %ld vertices\n", a.input.c_str(), static_cast<long>(volume ? mesh.n_tetrahedra() : mesh.n_triangles()),
+                volume ? "tetrahedra" : "triangles", static_cast<long>(mesh.n_vertices()));
     std::printf("  interpolation error of '%s'\n", e.text().c_str());
-    std::printf("    max      %.6e  at (%.6g, %.6g)  (%ld sample points)\n", r.max, r.max_point[0], r.max_point[1], r.samples);
+    if (volume)
+      std::printf("    max      %.6e  at (%.6g, %.6g, %.6g)  (%ld sample points)\n", r.max, r.max_point[0], r.max_point[1],
+                  r.max_point[2], r.samples);
+    else
+      std::printf("    max      %.6e  at (%.6g, %.6g)  (%ld sample points)\n", r.max, r.max_point[0], r.max_point[1], r.samples);
     std::printf("    L2       %.6e\n    H1 semi  %.6e\n", r.l2, r.h1_semi);
-    std::printf("  stretching max %.4g mean %.4g; %.3fs\n", st.max, st.mean, seconds);
+    if (!volume) std::printf("  stretching max %.4g mean %.4g\n", st.max, st.mean);
+    std::printf("  time         %.3fs\n", seconds);
   }
   return kDone;
 }

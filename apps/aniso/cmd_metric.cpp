@@ -41,7 +41,7 @@ void add_hessian_options(CLI::App* app, HessianCliArgs& a, bool with_bounds) {
   app->add_flag("--iso", a.iso, "isotropic metric: the largest curvature in every direction (BAMG's -iso)");
   app->add_option("--recovery", a.recovery, "Hessian recovery from vertex values: lsq (default) or l2")
       ->check(CLI::IsMember({"lsq", "l2"}));
-  app->add_option("--hessian", a.hessian, "with --function: recovered (from vertex values, default) or exact")
+  app->add_option("--hessian", a.hessian, "with --function: recovered (from vertex values; the default on planar meshes) or exact (the default on tetrahedra)")
       ->check(CLI::IsMember({"recovered", "exact"}));
   app->add_flag("--no-check", a.no_check, "with --function: no element sampling for under-resolved features");
   if (!with_bounds) return;
@@ -67,9 +67,13 @@ RecoveryOptions recovery_options(const HessianCliArgs& a) {
   return r;
 }
 
-FunctionHessianOptions function_hessian_options(const HessianCliArgs& a) {
+FunctionHessianOptions function_hessian_options(const HessianCliArgs& a, int dim) {
   FunctionHessianOptions o;
-  o.source = a.hessian == "exact" ? HessianSource::kExact : HessianSource::kRecovered;
+  // Unless asked: recovered in 2D, exact on tetrahedra. Recovery from the vertex values of a 10³
+  // Kuhn cube blurs the talk's layers f = tanh(10(sin 2πx cos 2πy + …)): the a priori loop at
+  // 44k tetrahedra reached L2 0.135 from recovered Hessians and 0.058 from exact ones (measured).
+  const std::string source = !a.hessian.empty() ? a.hessian : dim == 3 ? "exact" : "recovered";
+  o.source = source == "exact" ? HessianSource::kExact : HessianSource::kRecovered;
   o.recovery = recovery_options(a);
   o.check_elements = !a.no_check;
   return o;
@@ -138,24 +142,13 @@ int metric_dim(const Mesh& mesh, const std::string& path) {
   throw InputError(path, 0, "metrics need a planar triangle mesh or a tetrahedral mesh");
 }
 
-/// Vertex Hessians of the expression: checked planar pipeline in 2D, vertex-only in 3D.
+/// Vertex Hessians of the expression, with the under-resolution check (function_hessian.hpp),
+/// on planar and tetrahedral meshes alike.
 std::vector<double> expression_hessians(const Mesh& mesh, const Expression& e, const HessianCliArgs& a, Index* flagged) {
-  if (mesh.dim == 2) {
-    const FunctionHessian fh = function_hessians(mesh, PlanarFunction::from_expression(e), &e, function_hessian_options(a));
-    *flagged = fh.n_flagged;
-    return fh.hessians;
-  }
-  std::vector<double> u(mesh.n_vertices()), h;
-  for (Index v = 0; v < mesh.n_vertices(); ++v) {
-    const Dual2 d = e.eval(mesh.point(v), 3);
-    if (!std::isfinite(d.value)) throw InputError("--function", 0, "'" + e.text() + "' is not finite at vertex " + std::to_string(v + 1));
-    u[v] = d.value;
-    if (a.hessian == "exact") h.insert(h.end(), d.hessian.begin(), d.hessian.end());
-  }
-  if (a.hessian == "exact") return h;
-  h = recover_derivatives(mesh, u, recovery_options(a)).hessian;
-  clear_roundoff_curvature(mesh, u, h);
-  return h;
+  const int dim = mesh.dim == 3 && mesh.n_tetrahedra() > 0 ? 3 : 2;
+  const FunctionHessian fh = function_hessians(mesh, PlanarFunction::from_expression(e, dim), &e, function_hessian_options(a, dim));
+  *flagged = fh.n_flagged;
+  return fh.hessians;
 }
 
 std::vector<double> hessian_mode(const Mesh& mesh, const MetricArgs& a, const Log& log, std::string* unmet, std::string* note) {

@@ -16,7 +16,7 @@ namespace aniso::cli {
 
 struct HessianCliArgs {
   double target = 0, err = 0, norm = 2;
-  std::string error_norm = "l2", recovery = "lsq", hessian = "recovered";
+  std::string error_norm = "l2", recovery = "lsq", hessian;  // hessian "": by dimension (function_hessian_options)
   bool iso = false, no_check = false;
   // Bounds: registered here for `aniso metric`; `aniso adapt` has its own and copies them in.
   double hmin = 0, hmax = std::numeric_limits<double>::infinity(), hgrad = 1.3, ratio = 0;
@@ -33,7 +33,7 @@ void add_hessian_options(CLI::App* app, HessianCliArgs& a, bool with_bounds);
 HessianMetricOptions hessian_metric_options(const HessianCliArgs& a);
 
 /// Where the Hessian of a function comes from (--hessian, --recovery, --no-check).
-FunctionHessianOptions function_hessian_options(const HessianCliArgs& a);
+FunctionHessianOptions function_hessian_options(const HessianCliArgs& a, int dim);
 
 /// Parses the expression of a command-line option. A syntax error or unknown name becomes one line,
 /// "OPTION: <what> at position P in '<text>'" (the compiler's caret display is dropped).

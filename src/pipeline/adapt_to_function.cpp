@@ -65,7 +65,7 @@ FunctionAdaptResult adapt_to_function(const Mesh& mesh, const PlanarFunction& f,
       s.requested_elements = mo.target_elements;
       hm = hessian_metric_field(current, fh.hessians, mo);
       s.metric_elements = hm.expected_elements;
-      res.last = adapt_to_metric<2>(current, hm.metric, "the metric of " + f.description, engine);
+      res.last = adapt_to_metric(current, hm.metric, "the metric of " + f.description, engine);
       const double made = res.last.after.elements;
       const bool redo = cycle == o.cycles && attempt == 0 && target > 0 && o.count_feedback &&
                         std::fabs(made / target - 1.0) > o.last_cycle_count_tolerance;
@@ -99,7 +99,8 @@ FunctionAdaptResult adapt_to_function(const Mesh& mesh, const PlanarFunction& f,
 }
 
 FunctionAdaptResult adapt_to_function(const Mesh& mesh, const Expression& f, const FunctionAdaptOptions& options) {
-  return adapt_to_function(mesh, PlanarFunction::from_expression(f), &f, options);
+  const int dim = mesh.dim == 3 && mesh.n_tetrahedra() > 0 ? 3 : 2;
+  return adapt_to_function(mesh, PlanarFunction::from_expression(f, dim), &f, options);
 }
 
 std::string cycle_line(const CycleStats& s) {

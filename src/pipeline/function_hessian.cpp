@@ -9,6 +9,7 @@
 #include "metric/hessian_metric.hpp"
 #include "metric/intersect.hpp"
 #include "metric/spd.hpp"
+#include "core/vec.hpp"
 
 namespace aniso {
 
@@ -57,12 +58,93 @@ void error_coefficients(const double* const* p, const double* l, double* c) {
 /// The smallest PSD tensor above both a and b (metric intersection), for tensors that may be
 /// singular: a relative δI keeps the simultaneous reduction defined, and a zero tensor is
 /// the neutral element.
-Sym2 psd_union(const Sym2& a, const Sym2& b) {
-  const double sa = std::fabs(a.m[0]) + std::fabs(a.m[2]), sb = std::fabs(b.m[0]) + std::fabs(b.m[2]);
+template <int D>
+Sym<D> psd_union(const Sym<D>& a, const Sym<D>& b) {
+  double sa = 0, sb = 0;
+  for (int k = 0; k < D; ++k) sa += std::fabs(a(k, k)), sb += std::fabs(b(k, k));
   if (!(sb > 0)) return a;
   if (!(sa > 0)) return b;
-  const Sym2 reg = Sym2::identity(1e-9 * std::max(sa, sb));
+  const Sym<D> reg = Sym<D>::identity(1e-9 * std::max(sa, sb));
   return intersect_metrics(a + reg, b + reg) - reg;
+}
+
+/// The tetrahedral form of the check (the header's, with the lattice on tetrahedra): the predicted
+/// error of the mean vertex Hessian against the observed one; a flagged element's tensor is the
+/// union of |H| over its lattice points with the exact source, and with the recovered source the
+/// isotropic tensor c I whose error, max ½ Σ λ_i |x_i − x|² c, is the observed one (the 2D
+/// least-squares fit of an anisotropic H_K is not written for tetrahedra).
+FunctionHessian function_hessians_3d(const Mesh& mesh, const PlanarFunction& f, const Expression* exact,
+                                     const FunctionHessianOptions& o) {
+  FunctionHessian fh;
+  fh.vertex_values = sample_at_vertices(mesh, f);
+  std::vector<double> signed_h;
+  if (o.source == HessianSource::kRecovered) {
+    RecoveredDerivatives r = recover_derivatives(mesh, fh.vertex_values, o.recovery);
+    fh.n_recovery_fallback = r.n_fallback;
+    signed_h = std::move(r.hessian);
+    clear_roundoff<3>(mesh, fh.vertex_values, signed_h);
+  } else {
+    ANISO_CHECK(exact != nullptr, "the exact Hessian source needs the expression");
+    signed_h.resize(6 * static_cast<std::size_t>(mesh.n_vertices()));
+    for (Index v = 0; v < mesh.n_vertices(); ++v) exact->eval(mesh.point(v), 3).hess3().store(&signed_h[6 * static_cast<std::size_t>(v)]);
+  }
+  double u_max = 0;
+  for (double x : fh.vertex_values) u_max = std::max(u_max, std::fabs(x));
+  const double roundoff = kRoundoffUnits * std::numeric_limits<double>::epsilon() * u_max;
+  fh.hessians.resize(signed_h.size());
+  for (std::size_t k = 0; k < signed_h.size(); k += 6) abs_sym(Sym3::load(&signed_h[k])).store(&fh.hessians[k]);
+  if (!o.check_elements) return fh;
+  const int m = o.sample_order;
+  std::vector<double> bary;  // the tetrahedron's lattice of order m without its vertices
+  for (int i = 0; i <= m; ++i)
+    for (int j = 0; i + j <= m; ++j)
+      for (int k = 0; i + j + k <= m; ++k) {
+        const int l = m - i - j - k;
+        if (i == m || j == m || k == m || l == m) continue;
+        bary.insert(bary.end(), {double(i) / m, double(j) / m, double(k) / m, double(l) / m});
+      }
+  const double* u = fh.vertex_values.data();
+  for (Index t = 0; t < mesh.n_tetrahedra(); ++t) {
+    const Index* v = &mesh.tetrahedra[4 * static_cast<std::size_t>(t)];
+    const Vec3 p[4] = {Vec3::load(mesh.point(v[0])), Vec3::load(mesh.point(v[1])), Vec3::load(mesh.point(v[2])),
+                       Vec3::load(mesh.point(v[3]))};
+    Sym3 mean;
+    for (int i = 0; i < 4; ++i) mean = mean + 0.25 * Sym3::load(&signed_h[6 * static_cast<std::size_t>(v[i])]);
+    double observed = 0, predicted = 0, spread = 0;
+    for (std::size_t q = 0; q < bary.size(); q += 4) {
+      const double* l = &bary[q];
+      const Vec3 x = l[0] * p[0] + l[1] * p[1] + l[2] * p[2] + l[3] * p[3];
+      const double fx = f.value(x.v.data());
+      if (!std::isfinite(fx))
+        throw InputError("function " + f.description + " is not finite at a sample point of tetrahedron " + std::to_string(t + 1));
+      double pred = 0, iso = 0;
+      for (int i = 0; i < 4; ++i) {
+        const Vec3 dx = p[i] - x;
+        pred -= 0.5 * l[i] * quad_form(mean, dx);
+        iso += 0.5 * l[i] * dot(dx, dx);
+      }
+      observed = std::max(observed, std::fabs(fx - (l[0] * u[v[0]] + l[1] * u[v[1]] + l[2] * u[v[2]] + l[3] * u[v[3]])));
+      predicted = std::max(predicted, std::fabs(pred));
+      spread = std::max(spread, iso);
+    }
+    if (!(observed > o.flag_ratio * predicted) || !(observed > roundoff)) continue;
+    ++fh.n_flagged;
+    Sym3 tk;
+    if (o.source == HessianSource::kExact) {
+      for (std::size_t q = 0; q < bary.size(); q += 4) {
+        const double* l = &bary[q];
+        const Vec3 x = l[0] * p[0] + l[1] * p[1] + l[2] * p[2] + l[3] * p[3];
+        tk = psd_union(tk, abs_sym(exact->eval(x.v.data(), 3).hess3()));
+      }
+    } else if (spread > 0) {
+      tk = Sym3::identity(observed / spread);
+    }
+    for (int i = 0; i < 4; ++i) {
+      double* at = &fh.hessians[6 * static_cast<std::size_t>(v[i])];
+      psd_union(Sym3::load(at), tk).store(at);
+    }
+  }
+  return fh;
 }
 
 std::vector<double> vertex_hessians(const Mesh& mesh, const std::vector<double>& u, const Expression* exact,
@@ -115,7 +197,7 @@ bool check_element(const Mesh& mesh, Index t, const FunctionHessian& fh, const s
       const double* l = &bary[3 * q];
       const double x[2] = {l[0] * p[0][0] + l[1] * p[1][0] + l[2] * p[2][0],
                            l[0] * p[0][1] + l[1] * p[1][1] + l[2] * p[2][1]};
-      tensor = psd_union(tensor, abs_sym(exact->eval(x, 2).hess2()));
+      tensor = psd_union<2>(tensor, abs_sym(exact->eval(x, 2).hess2()));
     }
   } else {
     tensor = abs_sym(fit_element_hessian(p[0], p[1], p[2], bary, errors));
@@ -177,10 +259,11 @@ Sym2 fit_element_hessian(const double* p0, const double* p1, const double* p2, c
 
 FunctionHessian function_hessians(const Mesh& mesh, const PlanarFunction& f, const Expression* exact,
                                   const FunctionHessianOptions& o) {
-  if (mesh.dim != 2 || mesh.n_triangles() == 0 || mesh.n_tetrahedra() > 0)
-    throw InputError("function Hessians: needs a planar triangle mesh");
   if (o.sample_order < 2 || !(o.flag_ratio > 1))
     throw InputError("function Hessians: the sample order must be >= 2 and the flag ratio > 1");
+  if (mesh.dim == 3 && mesh.n_tetrahedra() > 0) return function_hessians_3d(mesh, f, exact, o);
+  if (mesh.dim != 2 || mesh.n_triangles() == 0 || mesh.n_tetrahedra() > 0)
+    throw InputError("function Hessians: needs a planar triangle mesh or a tetrahedral mesh");
   FunctionHessian fh;
   fh.vertex_values = sample_at_vertices(mesh, f);
   std::vector<double> signed_h = vertex_hessians(mesh, fh.vertex_values, exact, o, &fh.n_recovery_fallback);
@@ -199,7 +282,7 @@ FunctionHessian function_hessians(const Mesh& mesh, const PlanarFunction& f, con
     ++fh.n_flagged;
     for (int i = 0; i < 3; ++i) {
       double* at = &fh.hessians[3 * static_cast<std::size_t>(mesh.triangles[3 * static_cast<std::size_t>(t) + i])];
-      psd_union(Sym2::load(at), tk).store(at);
+      psd_union<2>(Sym2::load(at), tk).store(at);
     }
   }
   return fh;

@@ -1,6 +1,7 @@
 #pragma once
-/// The P1 interpolation error of a known function on a planar triangle mesh: f − Πf, Πf the
-/// piecewise linear interpolant of the vertex values f(x_i).
+/// The P1 interpolation error of a known function on a planar triangle mesh or a tetrahedral
+/// mesh: f − Πf, Πf the piecewise linear interpolant of the vertex values f(x_i). (In 3D the same
+/// lattices on the tetrahedra, (m+1)(m+2)(m+3)/6 points, and the quadrature without subdivision.)
 ///
 /// Sampling (why it is dense): f − Πf vanishes at the vertices and, for a steep f on a coarse or
 /// stretched element, peaks anywhere inside it, so a few points per element miss most of the max.
@@ -32,8 +33,8 @@ struct PlanarFunction {
   std::function<void(const double* x, double* grad)> gradient;  ///< may be empty
   std::string description;                                      ///< for messages
 
-  /// Value and exact gradient of an Expression of (x, y).
-  static PlanarFunction from_expression(const Expression& e);
+  /// Value and exact gradient of an Expression of (x, y), or of (x, y, z) with dim 3.
+  static PlanarFunction from_expression(const Expression& e, int dim = 2);
 };
 
 struct InterpolationErrorOptions {
@@ -49,12 +50,12 @@ struct InterpolationError {
   double max = 0;          ///< max |f − Πf| over the sample points (units of f)
   double l2 = 0;           ///< ‖f − Πf‖_L2(Ω)
   double h1_semi = 0;      ///< ‖∇(f − Πf)‖_L2(Ω); NaN without a gradient
-  double max_point[2]{};   ///< where the max was found
+  double max_point[3]{};   ///< where the max was found (2 or 3 coordinates)
   Index worst_element = kNone;
   long samples = 0;        ///< points evaluated for the max
 };
 
-/// The interpolation error of f on a planar triangle mesh. Throws InputError for another kind of
+/// The interpolation error of f on a planar triangle or tetrahedral mesh. Throws InputError for another kind of
 /// mesh, bad options, or when f is not finite at a vertex or sample point (naming it).
 InterpolationError interpolation_error(const Mesh& mesh, const PlanarFunction& f,
                                        const InterpolationErrorOptions& options = {});

@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "mesh/generate.hpp"
+#include "mesh/generate_surface.hpp"
 #include "metric/eigen.hpp"
 
 namespace aniso {
@@ -105,7 +106,7 @@ TEST(FunctionHessians, BadInput) {
   o.flag_ratio = 0.5;
   const Expression ok = Expression::parse("x*y");
   EXPECT_THROW(function_hessians(m, expression_function(ok), &ok, o), InputError);
-  EXPECT_THROW(function_hessians(cube_grid(2, 2, 2), expression_function(ok), &ok), InputError);
+  EXPECT_THROW(function_hessians(sphere_surface(1.0, 2), expression_function(ok), &ok), InputError);  // a surface
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "mesh/generate.hpp"
+#include "mesh/generate_surface.hpp"
 
 namespace aniso {
 namespace {
@@ -103,7 +104,7 @@ TEST(InterpolationError, BadInput) {
     EXPECT_NE(std::string(e.what()).find("log(x)"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("vertex 1"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(interpolation_error(cube_grid(2, 2, 2), x_squared(true)), InputError);
+  EXPECT_THROW(interpolation_error(sphere_surface(1.0, 2), x_squared(true)), InputError);  // a surface
   InterpolationErrorOptions o;
   o.lattice_order = 0;
   EXPECT_THROW(interpolation_error(square_grid(3, 3), x_squared(true), o), InputError);

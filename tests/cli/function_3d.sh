@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Functions on tetrahedral meshes (issue 14, first part): aniso adapt --function and aniso error
+# on a cube from `aniso generate`; z is still refused on a planar mesh.
+source "$(dirname "$0")/lib.sh"
+F='tanh(20*(sqrt((x-0.5)^2+(y-0.5)^2+(z-0.5)^2)-0.3))'  # a spherical layer
+"$ANISO" generate cube 6 -o "$W/c.mesh" >/dev/null || fail "generate cube"
+expect_rc 0 "adapt --function on tetrahedra" "$ANISO" adapt "$W/c.mesh" --function "$F" --target 5000 --cycles 3 -o "$W/f.mesh" --json
+n=$($PY -c "import json,sys; print(json.load(open(sys.argv[1]))['after']['elements'])" "$W/out")
+[ "$n" -ge 4250 ] && [ "$n" -le 5750 ] && pass "count $n within 15% of 5000" || fail "count $n"
+expect_rc 0 "error on tetrahedra" "$ANISO" error "$W/f.mesh" --function "$F" --json
+a=$($PY -c "import json,sys; print(json.load(open(sys.argv[1]))['l2'])" "$W/out")
+"$ANISO" generate cube 9 -o "$W/u.mesh" >/dev/null  # 4374 tetrahedra, uniform
+expect_rc 0 "error of the uniform cube" "$ANISO" error "$W/u.mesh" --function "$F" --json
+u=$($PY -c "import json,sys; print(json.load(open(sys.argv[1]))['l2'])" "$W/out")
+$PY -c "import sys; sys.exit(0 if float(sys.argv[1]) < 0.6 * float(sys.argv[2]) else 1)" "$a" "$u" \
+  && pass "adapted L2 $a below 0.6 x uniform $u" || fail "adapted L2 $a vs uniform $u"
+"$ANISO" generate square 4 -o "$W/s.mesh" >/dev/null
+expect_rc 2 "z on a planar mesh refused" "$ANISO" adapt "$W/s.mesh" --function "x + z" --target 100 -o "$W/z.mesh"
+grep -q "uses z on a planar mesh" "$W/err" && pass "z named" || fail "z: $(head -c 200 "$W/err")"
+finish
