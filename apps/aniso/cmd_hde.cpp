@@ -97,9 +97,16 @@ int run_hde(HdeArgs& a) {
   const Mesh in = load_mesh(a.input, a.opt.log);
   check_output_is_not_input(a.output, a.input);
   if (in.dim == 3 && in.n_tetrahedra() == 0 && in.n_triangles() > 0) return run_hde_surface(a, in, total);
-  if (in.dim != 2 || in.n_tetrahedra() > 0) throw InputError(a.input, 0, "hde adapts planar triangle meshes and surfaces");
-  const std::unique_ptr<LiftSource2> source = make_source(a, in, a.opt.log);
-  const HdeResult r = adapt_hde(in, *source, a.opt);
+  const bool volume = in.dim == 3 && in.n_tetrahedra() > 0;
+  if (!volume && (in.dim != 2 || in.n_triangles() == 0))
+    throw InputError(a.input, 0, "hde adapts planar triangle meshes, surfaces and tetrahedral meshes");
+  if (volume && (a.function.empty() || !a.field.empty() || !a.svg.empty()))
+    throw InputError(a.input, 0, "hde on a tetrahedral mesh lifts a --function of x, y, z (not --field, nor --svg, yet)");
+  std::unique_ptr<LiftSource2> source;
+  std::unique_ptr<ExpressionLift3> source3;
+  if (volume) source3 = std::make_unique<ExpressionLift3>(Expression::parse(a.function));
+  else source = make_source(a, in, a.opt.log);
+  const HdeResult r = volume ? adapt_hde_volume(in, *source3, a.opt) : adapt_hde(in, *source, a.opt);
   OutputBatch batch;
   write_mesh(batch.add(a.output), r.mesh);
   if (!a.svg.empty()) {
@@ -123,10 +130,11 @@ int run_hde(HdeArgs& a) {
     j["targets_met"] = r.unmet.empty();
     std::printf("%s\n", j.dump().c_str());
   } else if (a.verbose >= 1) {
-    std::printf("%s", r.after.text("output " + a.output + " (lengths and quality in R5, over L)").c_str());
+    std::printf("%s", r.after.text("output " + a.output + (volume ? " (lengths and quality in R7, over L)" : " (lengths and quality in R5, over L)")).c_str());
     std::printf("  lift         s_f %.4g  s_g %.4g  L %.4g\n", r.scales.s_f, r.scales.s_g, r.scales.length);
-    std::printf("  stretching   anisotropy max %.1f mean %.2f; longest edge / height max %.1f mean %.2f\n",
-                r.anisotropy_max, r.anisotropy_mean, r.sigma_max, r.sigma_mean);
+    if (!volume)
+      std::printf("  stretching   anisotropy max %.1f mean %.2f; longest edge / height max %.1f mean %.2f\n",
+                  r.anisotropy_max, r.anisotropy_mean, r.sigma_max, r.sigma_mean);
     std::printf("  time         %.3f s\n", total.seconds());
   }
   if (!r.unmet.empty()) {

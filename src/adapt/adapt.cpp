@@ -29,6 +29,7 @@ template AdaptResult adapt<2, MetricModel<2>>(SimplexMesh<2, 2>&, MetricModel<2>
 template AdaptResult adapt<2, EmbeddingModel<2>>(SimplexMesh<2, 2>&, EmbeddingModel<2>&, const AdaptOptions<2>&);
 template AdaptResult adapt<3, MetricModel<3>>(SimplexMesh<3, 3>&, MetricModel<3>&, const AdaptOptions<3>&);
 template AdaptResult adapt<2, MetricModel<2, 3>>(SimplexMesh<2, 3>&, MetricModel<2, 3>&, const AdaptOptions<2, 3>&);
+template AdaptResult adapt<3, EmbeddingModel<3>>(SimplexMesh<3, 3>&, EmbeddingModel<3>&, const AdaptOptions<3>&);
 template AdaptResult adapt<2, SurfaceEmbeddingModel>(SimplexMesh<2, 3>&, SurfaceEmbeddingModel&, const AdaptOptions<2, 3>&);
 
 }  // namespace aniso

@@ -40,6 +40,29 @@ LiftSample ExpressionLift::eval(const Vec2& p, Index) const {
   return {d.value, d.grad2(), d.hess2(), kNone};
 }
 
+LiftSampleT<3> ExpressionLift3::eval(const Vec3& p, Index) const {
+  Dual2 d = expr_.eval(p.v.data(), 3);
+  bool ok = std::isfinite(d.value);
+  for (double g : d.gradient) ok = ok && std::isfinite(g);
+  for (double h : d.hessian) ok = ok && std::isfinite(h);
+  if (!ok) {
+    // as in the plane: an isolated singular point of the derivatives is stepped around
+    const double h = 1e-9 * (1.0 + std::fabs(p[0]) + std::fabs(p[1]) + std::fabs(p[2]));
+    const double q[3] = {p[0] + h, p[1] + 0.5 * h, p[2] + 0.25 * h};
+    const Dual2 e = expr_.eval(q, 3);
+    bool fine = std::isfinite(e.value) && std::isfinite(d.value);
+    for (double g : e.gradient) fine = fine && std::isfinite(g);
+    for (double x : e.hessian) fine = fine && std::isfinite(x);
+    if (!fine)
+      throw InputError("--function", 0, "'" + expr_.text() + "' or its derivatives are not finite at (" + std::to_string(p[0]) +
+                                            ", " + std::to_string(p[1]) + ", " + std::to_string(p[2]) + ")");
+    const double value = d.value;
+    d = e;
+    d.value = value;
+  }
+  return {d.value, d.grad3(), d.hess3(), kNone};
+}
+
 FieldLift::FieldLift(const Mesh& mesh, std::vector<double> values, std::vector<double> gradient,
                      std::vector<double> hessian)
     : xyz_(mesh.xyz),

@@ -60,6 +60,16 @@ class ExpressionLift final : public LiftSource2 {
   Expression expr_;
 };
 
+/// f given by an expression in x, y, z (HDE in R⁷ on tetrahedral meshes).
+class ExpressionLift3 final : public LiftSource<3> {
+ public:
+  explicit ExpressionLift3(Expression e) : expr_(std::move(e)) {}
+  LiftSampleT<3> eval(const Vec3& p, Index) const override;
+
+ private:
+  Expression expr_;
+};
+
 /// f given at the vertices of a planar mesh, with its gradient and Hessian there (recovered by
 /// the caller, e.g. metric/recovery.hpp); all three interpolated linearly in the triangle that
 /// holds the point.

@@ -83,4 +83,11 @@ double strength_for_area_ratio(const Mesh& mesh, const LiftSource2& source, doub
 /// Runs the HDE adaptation of a planar mesh. Throws InputError on bad options.
 HdeResult adapt_hde(const Mesh& mesh, const LiftSource2& source, const HdeOptions& options);
 
+/// HDE in R⁷ (hde_3d.cpp): a tetrahedral mesh made uniform on the lift (x, s_f f, s_g ∇f) of a
+/// function of x, y, z, by the same rules: s0 such that the lifted volume is κ times the
+/// domain's (`area_ratio`, a volume ratio here), L from the target count, L = (6√2 V / N)^(1/3)
+/// (N regular tetrahedra of side L fill the lifted volume V), corrected on each cycle by
+/// (obtained / asked)^(1/3). The lifted volume is ∫ √det G by a 4-point rule on every tetrahedron.
+HdeResult adapt_hde_volume(const Mesh& mesh, const LiftSource<3>& source, const HdeOptions& options);
+
 }  // namespace aniso

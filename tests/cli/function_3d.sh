@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Functions on tetrahedral meshes (issue 14, first part): aniso adapt --function and aniso error
-# on a cube from `aniso generate`; z is still refused on a planar mesh.
+# Functions on tetrahedral meshes (issue 14, first part): aniso adapt --function, aniso hde (R7) and
+# aniso error on a cube from `aniso generate`; z is still refused on a planar mesh.
 source "$(dirname "$0")/lib.sh"
 F='tanh(20*(sqrt((x-0.5)^2+(y-0.5)^2+(z-0.5)^2)-0.3))'  # a spherical layer
 "$ANISO" generate cube 6 -o "$W/c.mesh" >/dev/null || fail "generate cube"
@@ -14,6 +14,10 @@ expect_rc 0 "error of the uniform cube" "$ANISO" error "$W/u.mesh" --function "$
 u=$($PY -c "import json,sys; print(json.load(open(sys.argv[1]))['l2'])" "$W/out")
 $PY -c "import sys; sys.exit(0 if float(sys.argv[1]) < 0.6 * float(sys.argv[2]) else 1)" "$a" "$u" \
   && pass "adapted L2 $a below 0.6 x uniform $u" || fail "adapted L2 $a vs uniform $u"
+expect_rc 0 "hde on tetrahedra (R7)" "$ANISO" hde "$W/c.mesh" --function "$F" --target 4000 --cycles 3 -o "$W/h.mesh" --json
+n=$($PY -c "import json,sys; print(json.load(open(sys.argv[1]))['after']['elements'])" "$W/out")
+[ "$n" -ge 3400 ] && [ "$n" -le 4600 ] && pass "hde count $n within 15% of 4000" || fail "hde count $n"
+expect_rc 2 "hde --field on tetrahedra refused (not yet)" "$ANISO" hde "$W/c.mesh" --field "$W/c.sol" --target 4000 -o "$W/h2.mesh"
 "$ANISO" generate square 4 -o "$W/s.mesh" >/dev/null
 expect_rc 2 "z on a planar mesh refused" "$ANISO" adapt "$W/s.mesh" --function "x + z" --target 100 -o "$W/z.mesh"
 grep -q "uses z on a planar mesh" "$W/err" && pass "z named" || fail "z: $(head -c 200 "$W/err")"

@@ -10,6 +10,7 @@
 #include "mesh/generate.hpp"
 #include "pipeline/adapt_to_function.hpp"
 #include "pipeline/function_hessian.hpp"
+#include "pipeline/hde.hpp"
 
 namespace aniso {
 namespace {
@@ -62,6 +63,24 @@ TEST(AdaptToFunction3D, CountValidAndBetterThanTheUniformCube) {
   const double adapted = error3(r.mesh, "tanh(20*(x + 0.5*y + 0.25*z - 0.8))").l2;
   const double uniform = error3(cube_grid(10, 10, 10), "tanh(20*(x + 0.5*y + 0.25*z - 0.8))").l2;  // 6000 tetrahedra
   EXPECT_LT(adapted, 0.25 * uniform) << adapted << " vs " << uniform;
+}
+
+TEST(HdeVolume, TheCountInBandValidAndBetterThanTheUniformCube) {
+  const char* text = "tanh(20*(sqrt((x-0.5)^2+(y-0.5)^2+(z-0.5)^2)-0.3))";
+  const ExpressionLift3 lift(Expression::parse(text));
+  HdeOptions o;
+  o.target = 4000;
+  o.cycles = 3;
+  o.log.verbosity = -1;
+  const HdeResult r = adapt_hde_volume(cube_grid(6, 6, 6), lift, o);
+  EXPECT_TRUE(r.unmet.empty()) << r.unmet;
+  EXPECT_NEAR(r.mesh.n_tetrahedra(), 4000, 0.15 * 4000);
+  EXPECT_GT(r.after.in_band, 0.95);
+  EXPECT_TRUE(check_mesh(r.mesh).ok()) << check_mesh(r.mesh).summary();
+  const double adapted = error3(r.mesh, text).l2, uniform = error3(cube_grid(9, 9, 9), text).l2;  // 4374 tetrahedra
+  EXPECT_LT(adapted, 0.5 * uniform) << adapted << " vs " << uniform;
+  o.target = 0;
+  EXPECT_THROW(adapt_hde_volume(cube_grid(2, 2, 2), lift, o), InputError);
 }
 
 }  // namespace
