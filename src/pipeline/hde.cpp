@@ -296,6 +296,30 @@ void check_options(const HdeOptions& o) {
 
 }  // namespace
 
+void finish_hde_cycle(HdeResult& res, HdeCycle cy, const EngineRun& r, bool volume, int cycle, bool last, const Log& log) {
+  for (const auto& p : r.engine.times.phases()) res.times.add(p.first, p.second);
+  res.after = r.after;
+  cy.elements = volume ? r.mesh.n_tetrahedra() : r.mesh.n_triangles();
+  cy.vertices = r.mesh.n_vertices();
+  cy.in_band = res.after.in_band;
+  cy.quality_min = res.after.quality_min;
+  cy.quality_mean = res.after.quality_mean;
+  res.cycles.push_back(cy);
+  const char* space = volume ? "R7" : "R5";
+  if (log.verbosity >= 1) {
+    char line[240];
+    std::snprintf(line, sizeof line,
+                  "cycle %d: s_f %.4g, L %.4g (lifted %s %.4g), %d %s, %.2f%% of %s edges in [0.71, 1.41], "
+                  "quality worst %.3f mean %.3f, %.2f s",
+                  cycle, cy.s_f, cy.length, volume ? "volume" : "area", cy.lifted_area, cy.elements,
+                  volume ? "tetrahedra" : "triangles", 100 * cy.in_band, space, cy.quality_min, cy.quality_mean, cy.seconds);
+    log.info(1, line);
+  }
+  if (!last) return;
+  if (!r.engine.converged) res.unmet = "the operators did not settle within " + std::to_string(r.engine.passes) + " passes";
+  else if (res.after.in_band < 0.95) res.unmet = std::string("fewer than 95% of the edges have an ") + space + " length in [0.71, 1.41]";
+}
+
 HdeResult adapt_hde(const Mesh& start, const LiftSource2& source, const HdeOptions& opt) {
   check_options(opt);
   if (start.dim != 2 || start.n_triangles() == 0) throw InputError("hde", 0, "needs a planar triangle mesh");
@@ -335,32 +359,11 @@ HdeResult adapt_hde(const Mesh& start, const LiftSource2& source, const HdeOptio
     ao.sliver_below = 0;
     EngineRun r = run_engine(
         work, model, [&](Index, const Vec2& x) { return previous = model.make(x, previous); }, ao, false);
-    for (const auto& p : r.engine.times.phases()) res.times.add(p.first, p.second);
-    res.after = r.after;
-    mesh = std::move(r.mesh);
     cy.length = sc.length;
-    cy.elements = mesh.n_triangles();
-    cy.vertices = mesh.n_vertices();
-    cy.in_band = res.after.in_band;
-    cy.quality_min = res.after.quality_min;
-    cy.quality_mean = res.after.quality_mean;
     cy.seconds = sw.seconds();
-    res.cycles.push_back(cy);
-    if (opt.length == 0) counts.observe(counts.request(), cy.elements);
-    if (opt.log.verbosity >= 1) {
-      char line[200];
-      std::snprintf(line, sizeof line,
-                    "cycle %d: s_f %.4g, L %.4g (lifted area %.4g), %d triangles, %.2f%% of R5 edges in [0.71, 1.41], "
-                    "quality worst %.3f mean %.3f, %.2f s",
-                    c + 1, cy.s_f, cy.length, cy.lifted_area, cy.elements, 100 * cy.in_band, cy.quality_min,
-                    cy.quality_mean, cy.seconds);
-      opt.log.info(1, line);
-    }
-    if (c + 1 == opt.cycles) {
-      if (!r.engine.converged)
-        res.unmet = "the operators did not settle within " + std::to_string(r.engine.passes) + " passes";
-      else if (res.after.in_band < 0.95) res.unmet = "fewer than 95% of the edges have an R5 length in [0.71, 1.41]";
-    }
+    finish_hde_cycle(res, cy, r, false, c + 1, c + 1 == opt.cycles, opt.log);
+    mesh = std::move(r.mesh);
+    if (opt.length == 0) counts.observe(counts.request(), res.cycles.back().elements);
   }
   res.scales = sc;
   res.mesh = std::move(mesh);

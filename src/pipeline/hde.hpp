@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "adapt/adapt.hpp"
+#include "adapt/run.hpp"
 #include "adapt/summary.hpp"
 #include "core/log.hpp"
 #include "core/timer.hpp"
@@ -82,6 +83,11 @@ double strength_for_area_ratio(const Mesh& mesh, const LiftSource2& source, doub
 
 /// Runs the HDE adaptation of a planar mesh. Throws InputError on bad options.
 HdeResult adapt_hde(const Mesh& mesh, const LiftSource2& source, const HdeOptions& options);
+
+/// One cycle of either HDE pipeline after its engine run: the cycle's figures from the run and
+/// the new mesh (appended to res.cycles, res.after set, logged at verbosity 1), and on the last
+/// cycle the unmet targets. `volume`: tetrahedra in R⁷, else triangles in R⁵.
+void finish_hde_cycle(HdeResult& res, HdeCycle cy, const EngineRun& run, bool volume, int cycle, bool last, const Log& log);
 
 /// HDE in R⁷ (hde_3d.cpp): a tetrahedral mesh made uniform on the lift (x, s_f f, s_g ∇f) of a
 /// function of x, y, z, by the same rules: s0 such that the lifted volume is κ times the

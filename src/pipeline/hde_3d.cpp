@@ -97,30 +97,10 @@ HdeResult adapt_hde_volume(const Mesh& start, const LiftSource<3>& source, const
     ao.engine.optimize_min_step = 0.125;  // as in the plane: two step sizes of compass search
     EngineRun r = run_engine(
         work, model, [&](Index, const Vec3& x) { return previous = model.make(x, previous); }, ao, false);
-    for (const auto& p : r.engine.times.phases()) res.times.add(p.first, p.second);
-    res.after = r.after;
-    mesh = std::move(r.mesh);
     cy.length = sc.length;
-    cy.elements = mesh.n_tetrahedra();
-    cy.vertices = mesh.n_vertices();
-    cy.in_band = res.after.in_band;
-    cy.quality_min = res.after.quality_min;
-    cy.quality_mean = res.after.quality_mean;
     cy.seconds = sw.seconds();
-    res.cycles.push_back(cy);
-    if (opt.log.verbosity >= 1) {
-      char line[220];
-      std::snprintf(line, sizeof line,
-                    "cycle %d: s_f %.4g, L %.4g (lifted volume %.4g), %d tetrahedra, %.2f%% of R7 edges in [0.71, 1.41], "
-                    "quality worst %.3f mean %.3f, %.2f s",
-                    c + 1, cy.s_f, cy.length, cy.lifted_area, cy.elements, 100 * cy.in_band, cy.quality_min,
-                    cy.quality_mean, cy.seconds);
-      opt.log.info(1, line);
-    }
-    if (c + 1 == opt.cycles) {
-      if (!r.engine.converged) res.unmet = "the operators did not settle within " + std::to_string(r.engine.passes) + " passes";
-      else if (res.after.in_band < 0.95) res.unmet = "fewer than 95% of the edges have an R7 length in [0.71, 1.41]";
-    }
+    finish_hde_cycle(res, cy, r, true, c + 1, c + 1 == opt.cycles, opt.log);
+    mesh = std::move(r.mesh);
   }
   res.scales = sc;
   res.mesh = std::move(mesh);
