@@ -32,7 +32,8 @@ struct CompareArgs {
   int verbose = 1;
 };
 
-/// A P1 field: the planar triangle mesh and its values at the vertices.
+/// A P1 field: the planar triangle mesh (or, against an exact solution, the tetrahedral mesh) and
+/// its values at the vertices.
 struct P1Field {
   Mesh mesh;
   std::vector<double> u;
@@ -44,8 +45,9 @@ nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 P1Field load_p1_field(const std::string& mesh_path, const std::string& sol_path, const Log& log) {
   P1Field f;
   f.mesh = load_mesh(mesh_path, log);
-  if (f.mesh.dim != 2 || f.mesh.n_triangles() == 0 || f.mesh.n_tetrahedra() > 0)
-    throw InputError(mesh_path, 0, "aniso compare measures P1 fields on planar triangle meshes");
+  const bool volume = f.mesh.dim == 3 && f.mesh.n_tetrahedra() > 0;
+  if (!volume && (f.mesh.dim != 2 || f.mesh.n_triangles() == 0))
+    throw InputError(mesh_path, 0, "aniso compare measures P1 fields on planar triangle meshes and tetrahedral meshes");
   std::vector<std::string> warnings;
   std::vector<VertexField> fields = read_fields(sol_path, f.mesh, &warnings);
   warn_about(log, sol_path, warnings);
@@ -80,21 +82,22 @@ void check_reference_choice(const CompareArgs& a) {
     throw InputError("aniso compare: give exactly one of --exact EXPR and --reference REF.mesh REF.sol");
 }
 
-/// The --exact expression, checked before any file is read.
-Expression parse_exact(const std::string& text) {
-  Expression e = parse_function_option(text, "--exact");
-  if (e.depends_on(2)) throw InputError("--exact", 0, "'" + e.text() + "' uses z on a planar mesh");
-  return e;
-}
+/// The --exact expression, checked before any file is read (z: once the mesh is known).
+Expression parse_exact(const std::string& text) { return parse_function_option(text, "--exact"); }
 
 /// The errors against the exact solution or, without one, the P1 reference of the arguments;
 /// `what` describes it for the report.
 ErrorNorms measure(const CompareArgs& a, const std::optional<Expression>& exact, const P1Field& uh, const Log& log,
                    std::string& what) {
+  const bool volume = uh.mesh.dim == 3;
   if (exact) {
     what = exact->text();
-    return p1_error(uh.mesh, uh.u, *exact, a.opt);
+    if (!volume && exact->depends_on(2)) throw InputError("--exact", 0, "'" + exact->text() + "' uses z on a planar mesh");
+    ErrorOptions o = a.opt;
+    if (volume) o.subdivisions = 1;  // the tetrahedral rule (125 points) has no subdivision
+    return p1_error(uh.mesh, uh.u, *exact, o);
   }
+  if (volume) throw InputError(a.mesh, 0, "aniso compare --reference measures planar meshes (tetrahedra: --exact)");
   const P1Field ref = load_p1_field(a.reference[0], a.reference[1], log);
   const double area = planar_area(uh.mesh), ref_area = planar_area(ref.mesh);
   if (std::fabs(area - ref_area) > 1e-6 * ref_area)
@@ -115,7 +118,7 @@ void print_json(const CompareArgs& a, const P1Field& uh, const ErrorNorms& e, co
   j["mesh"] = a.mesh;
   j["sol"] = a.sol;
   j[a.exact.empty() ? "reference" : "exact"] = what;
-  j["elements"] = uh.mesh.n_triangles();
+  j["elements"] = uh.mesh.dim == 3 ? uh.mesh.n_tetrahedra() : uh.mesh.n_triangles();
   j["vertices"] = uh.mesh.n_vertices();
   j["e_tot"] = number(e.l2_squared);
   j["l2"] = number(e.l2);
@@ -132,8 +135,13 @@ void print_json(const CompareArgs& a, const P1Field& uh, const ErrorNorms& e, co
 
 void print_text(const CompareArgs& a, const P1Field& uh, const ErrorNorms& e, const StretchingStats& st,
                 const std::string& what, double seconds) {
-  std::printf("%s + %s: %ld triangles, %ld vertices, sigma_max %.4g (mean %.4g)\n", a.mesh.c_str(), a.sol.c_str(),
-              static_cast<long>(uh.mesh.n_triangles()), static_cast<long>(uh.mesh.n_vertices()), st.max, st.mean);
+  const bool volume = uh.mesh.dim == 3;
+  if (volume)
+    std::printf("%s + %s: %ld tetrahedra, %ld vertices\n", a.mesh.c_str(), a.sol.c_str(),
+                static_cast<long>(uh.mesh.n_tetrahedra()), static_cast<long>(uh.mesh.n_vertices()));
+  else
+    std::printf("%s + %s: %ld triangles, %ld vertices, sigma_max %.4g (mean %.4g)\n", a.mesh.c_str(), a.sol.c_str(),
+                static_cast<long>(uh.mesh.n_triangles()), static_cast<long>(uh.mesh.n_vertices()), st.max, st.mean);
   if (a.exact.empty())
     std::printf("  against the P1 reference %s (its value located at each quadrature point)\n", what.c_str());
   else
@@ -142,8 +150,10 @@ void print_text(const CompareArgs& a, const P1Field& uh, const ErrorNorms& e, co
   std::printf("    L2       %.6e\n", e.l2);
   if (!a.exact.empty()) std::printf("    H1 semi  %.6e\n", e.h1_semi);
   std::printf("    max |u_h - u| at the quadrature points %.4e\n", e.max_point_error);
-  std::printf("  degree-%d rule on %d sub-triangles per element; %.3fs\n", a.opt.degree,
-              a.opt.subdivisions * a.opt.subdivisions, seconds);
+  if (volume) std::printf("  the tetrahedral rule (125 points) on every element; %.3fs\n", seconds);
+  else
+    std::printf("  degree-%d rule on %d sub-triangles per element; %.3fs\n", a.opt.degree, a.opt.subdivisions * a.opt.subdivisions,
+                seconds);
 }
 
 int run_compare(const CompareArgs& a) {
@@ -156,7 +166,7 @@ int run_compare(const CompareArgs& a) {
   const P1Field uh = load_p1_field(a.mesh, a.sol, log);
   std::string what;
   const ErrorNorms e = measure(a, exact, uh, log, what);
-  const StretchingStats st = stretching_stats(uh.mesh);
+  const StretchingStats st = uh.mesh.dim == 3 ? StretchingStats{} : stretching_stats(uh.mesh);  // (σ: triangles)
   const double seconds = sw.seconds();
   if (a.json)
     print_json(a, uh, e, st, what, seconds);
@@ -173,7 +183,7 @@ Command add_compare(CLI::App& root) {
       "compare", "error of a P1 solution against an exact solution or a P1 reference (e_tot, L2, H1 semi, sigma_max)");
   app->add_option("mesh", a->mesh, "mesh of the solution (.mesh, .meshb, .msh)")->required();
   app->add_option("sol", a->sol, "its scalar vertex field (.sol, .solb, .msh)")->required();
-  app->add_option("--exact", a->exact, "the exact solution, an expression of x, y");
+  app->add_option("--exact", a->exact, "the exact solution, an expression of x, y (z on tetrahedra)");
   app->add_option("--reference", a->reference, "a P1 reference solution: REF.mesh REF.sol")->expected(2);
   app->add_option("--degree", a->opt.degree, "quadrature degree per sub-triangle (default 8)")->check(CLI::Range(0, 60));
   app->add_option("--subdivisions", a->opt.subdivisions, "sub-triangles per element side (default 4)")

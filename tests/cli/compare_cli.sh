@@ -93,5 +93,20 @@ bad "--exact" "expression syntax" "$W/g10.mesh" "$W/x2.sol" --exact 'x +* y'
 bad "uses z" "z on a planar mesh" "$W/g10.mesh" "$W/x2.sol" --exact 'x + z'
 usage "subdivisions" "--subdivisions 0" "$W/g10.mesh" "$W/x2.sol" --exact x --subdivisions 0
 "$ANISO" generate cube 2 -o "$W/c2.mesh" >/dev/null
-bad "planar" "tetrahedral mesh" "$W/c2.mesh" "$W/x2.sol" --exact x
+bad "Dimension 2" "a planar field on a tetrahedral mesh" "$W/c2.mesh" "$W/x2.sol" --exact x
+# tetrahedra against an exact solution: u_h = P1 interpolant of x + 2y + 3z is exact
+$PY - "$W/c2.mesh" "$W/lin3.sol" <<'PYEOF'
+import sys
+lines = open(sys.argv[1]).read().split("\n")
+i = lines.index("Vertices"); n = int(lines[i + 1])
+vals = [sum(c * float(t) for c, t in zip((1, 2, 3), lines[i + 2 + k].split()[:3])) for k in range(n)]
+open(sys.argv[2], "w").write("MeshVersionFormatted 2\nDimension 3\nSolAtVertices\n%d\n1 1\n%s\nEnd\n" % (n, "\n".join("%.17g" % v for v in vals)))
+PYEOF
+"$ANISO" compare "$W/c2.mesh" "$W/lin3.sol" --exact 'x + 2*y + 3*z' --json >"$W/out" 2>"$W/err" || fail "compare on tetrahedra: $(head -c 200 "$W/err")"
+$PY -c "import json,sys; j=json.load(open(sys.argv[1])); sys.exit(0 if j['elements'] == 48 and float(j['l2']) < 1e-13 else 1)" "$W/out" \
+  && pass "tetrahedra: a linear u is exact (L2 < 1e-13, 48 elements)" || fail "tetrahedra: $(cat "$W/out")"
+"$ANISO" compare "$W/c2.mesh" "$W/lin3.sol" --exact 'x + 2*y + 3*z + x*y' --json >"$W/out" 2>"$W/err" || fail "compare on tetrahedra, quadratic"
+$PY -c "import json,sys; j=json.load(open(sys.argv[1])); sys.exit(0 if float(j['l2']) > 1e-3 else 1)" "$W/out" \
+  && pass "tetrahedra: another u is not" || fail "tetrahedra: $(cat "$W/out")"
+bad "--exact" "--reference on tetrahedra" "$W/c2.mesh" "$W/lin3.sol" --reference "$W/c2.mesh" "$W/lin3.sol"
 finish
