@@ -70,9 +70,8 @@ int run_hde_surface(HdeArgs& a, const Mesh& in, const Stopwatch& total) {
   return kDone;
 }
 
-std::unique_ptr<LiftSource2> make_source(const HdeArgs& a, const Mesh& mesh, const Log& log) {
-  if (!a.function.empty() == !a.field.empty()) throw InputError("hde", 0, "give exactly one of --function EXPR and --field IN.sol");
-  if (!a.function.empty()) return std::make_unique<ExpressionLift>(Expression::parse(a.function));
+/// The first scalar field of --field, every value finite.
+std::vector<double> read_scalar_values(const HdeArgs& a, const Mesh& mesh, const Log& log) {
   std::vector<std::string> warnings;
   const std::vector<VertexField> fields = read_fields(a.field, mesh, &warnings);
   warn_about(log, a.field, warnings);
@@ -81,9 +80,15 @@ std::unique_ptr<LiftSource2> make_source(const HdeArgs& a, const Mesh& mesh, con
       for (Index v = 0; v < f.size(); ++v)
         if (!std::isfinite(f.values[v]))
           throw InputError(a.field, 0, "vertex " + std::to_string(v + 1) + ": value is not finite");
-      return std::make_unique<FieldLift>(mesh, f.values);
+      return f.values;
     }
   throw InputError(a.field, 0, "holds no scalar field");
+}
+
+std::unique_ptr<LiftSource2> make_source(const HdeArgs& a, const Mesh& mesh, const Log& log) {
+  if (!a.function.empty() == !a.field.empty()) throw InputError("hde", 0, "give exactly one of --function EXPR and --field IN.sol");
+  if (!a.function.empty()) return std::make_unique<ExpressionLift>(Expression::parse(a.function));
+  return std::make_unique<FieldLift>(mesh, read_scalar_values(a, mesh, log));
 }
 
 int run_hde(HdeArgs& a) {
@@ -100,11 +105,12 @@ int run_hde(HdeArgs& a) {
   const bool volume = in.dim == 3 && in.n_tetrahedra() > 0;
   if (!volume && (in.dim != 2 || in.n_triangles() == 0))
     throw InputError(a.input, 0, "hde adapts planar triangle meshes, surfaces and tetrahedral meshes");
-  if (volume && (a.function.empty() || !a.field.empty() || !a.svg.empty()))
-    throw InputError(a.input, 0, "hde on a tetrahedral mesh lifts a --function of x, y, z (not --field, nor --svg, yet)");
+  if (volume && !a.svg.empty()) throw InputError("--svg", 0, "pictures are planar");
+  if (volume && a.function.empty() == a.field.empty()) throw InputError("hde", 0, "give exactly one of --function EXPR and --field IN.sol");
   std::unique_ptr<LiftSource2> source;
-  std::unique_ptr<ExpressionLift3> source3;
-  if (volume) source3 = std::make_unique<ExpressionLift3>(Expression::parse(a.function));
+  std::unique_ptr<LiftSource<3>> source3;
+  if (volume && !a.function.empty()) source3 = std::make_unique<ExpressionLift3>(Expression::parse(a.function));
+  else if (volume) source3 = std::make_unique<FieldLift3>(in, read_scalar_values(a, in, a.opt.log));
   else source = make_source(a, in, a.opt.log);
   const HdeResult r = volume ? adapt_hde_volume(in, *source3, a.opt) : adapt_hde(in, *source, a.opt);
   OutputBatch batch;

@@ -116,4 +116,38 @@ FieldLift::FieldLift(const Mesh& mesh, const std::vector<double>& values)
 FieldLift::FieldLift(const Mesh& mesh, const std::vector<double>& values, RecoveredDerivatives d)
     : FieldLift(mesh, values, std::move(d.gradient), std::move(d.hessian)) {}
 
+FieldLift3::FieldLift3(const Mesh& mesh, const std::vector<double>& values)
+    : xyz_(mesh.xyz), tet_(mesh.tetrahedra), f_(values), locator_(xyz_, tet_) {
+  ANISO_CHECK(mesh.dim == 3 && mesh.n_tetrahedra() > 0 && f_.size() == static_cast<size_t>(mesh.n_vertices()),
+              "FieldLift3: one value per vertex of a tetrahedral mesh");
+  RecoveredDerivatives d = recover_derivatives(mesh, values);
+  g_ = std::move(d.gradient);
+  h_ = std::move(d.hessian);
+  shortest_edge_.resize(mesh.n_tetrahedra());
+  for (Index t = 0; t < mesh.n_tetrahedra(); ++t) {
+    double shortest = 1e300;
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) {
+        const Vec3 a = Vec3::load(mesh.point(tet_[4 * t + i])), b = Vec3::load(mesh.point(tet_[4 * t + j]));
+        shortest = std::min(shortest, norm(b - a));
+      }
+    shortest_edge_[t] = shortest;
+  }
+}
+
+LiftSampleT<3> FieldLift3::eval(const Vec3& p, Index hint) const {
+  const TetLocation loc = locator_.locate(p.v.data(), hint);
+  ANISO_CHECK(loc.tet != kNone, "point location failed on the field's mesh");
+  LiftSampleT<3> s;
+  s.hint = loc.tet;
+  for (int k = 0; k < 4; ++k) {
+    const size_t v = static_cast<size_t>(tet_[4 * static_cast<size_t>(loc.tet) + k]);
+    const double w = loc.bary[k];
+    s.f += w * f_[v];
+    s.grad = s.grad + w * Vec3{{g_[3 * v], g_[3 * v + 1], g_[3 * v + 2]}};
+    for (int c = 0; c < 6; ++c) s.hess.m[c] += w * h_[6 * v + c];
+  }
+  return s;
+}
+
 }  // namespace aniso

@@ -9,6 +9,7 @@
 #include "core/vec.hpp"
 #include "expr/expr.hpp"
 #include "mesh/locate.hpp"
+#include "mesh/locate_3d.hpp"
 #include "mesh/mesh.hpp"
 #include "metric/recovery.hpp"
 
@@ -68,6 +69,27 @@ class ExpressionLift3 final : public LiftSource<3> {
 
  private:
   Expression expr_;
+};
+
+/// f given at the vertices of a tetrahedral mesh, its gradient and Hessian recovered there
+/// (metric/recovery.hpp); all three interpolated linearly in the tetrahedron holding the point.
+class FieldLift3 final : public LiftSource<3> {
+ public:
+  FieldLift3(const Mesh& mesh, const std::vector<double>& values);
+  // the locator refers to this object's arrays (as FieldLift's)
+  FieldLift3(const FieldLift3&) = delete;
+  FieldLift3& operator=(const FieldLift3&) = delete;
+  LiftSampleT<3> eval(const Vec3& p, Index hint) const override;
+  /// The shortest edge of the background tetrahedron `hint`: inside it the lift is linear (the
+  /// lifted edges' sampling stops there; without it, it located points down to round-off).
+  double linear_size(Index hint) const override { return hint >= 0 ? shortest_edge_[hint] : 0.0; }
+
+ private:
+  std::vector<double> xyz_;
+  std::vector<Index> tet_;
+  std::vector<double> f_, g_, h_;
+  std::vector<double> shortest_edge_;
+  TetLocator locator_;
 };
 
 /// f given at the vertices of a planar mesh, with its gradient and Hessian there (recovered by

@@ -18,6 +18,7 @@ namespace {
 double lifted_volume(const Mesh& mesh, const LiftSource<3>& source, double s_f, double s_g) {
   constexpr double a = 0.5854101966249685, b = 0.1381966011250105;
   double total = 0;
+  Index hint = kNone;  // the previous sample's: consecutive tetrahedra are near (a P1 source's walk starts there)
   for (Index t = 0; t < mesh.n_tetrahedra(); ++t) {
     Vec3 p[4];
     for (int k = 0; k < 4; ++k) p[k] = Vec3::load(mesh.point(mesh.tetrahedra[4 * t + k]));
@@ -26,7 +27,8 @@ double lifted_volume(const Mesh& mesh, const LiftSource<3>& source, double s_f, 
     for (int q = 0; q < 4; ++q) {
       Vec3 x{};
       for (int k = 0; k < 4; ++k) x = x + (k == q ? a : b) * p[k];
-      const LiftSampleT<3> s = source.eval(x, kNone);
+      const LiftSampleT<3> s = source.eval(x, hint);
+      hint = s.hint;
       Sym3 g = lift_metric_part(s.grad, s.hess, s_f, s_g);
       for (int i = 0; i < 3; ++i) g(i, i) += 1.0;
       sum += std::sqrt(std::max(0.0, spd_det(g)));
@@ -49,7 +51,7 @@ HdeResult adapt_hde_volume(const Mesh& start, const LiftSource<3>& source, const
   for (Index v = 0; v < mesh.n_vertices(); ++v) {
     const Vec3 p = Vec3::load(mesh.point(v));
     for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-    const double f = source.eval(p, kNone).f;
+    const double f = source.eval(p, kNone).f;  // (once per vertex: no hint needed)
     fmin = std::min(fmin, f), fmax = std::max(fmax, f);
   }
   const double D = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}), R = fmax - fmin;

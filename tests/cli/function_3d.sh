@@ -17,7 +17,21 @@ $PY -c "import sys; sys.exit(0 if float(sys.argv[1]) < 0.6 * float(sys.argv[2]) 
 expect_rc 0 "hde on tetrahedra (R7)" "$ANISO" hde "$W/c.mesh" --function "$F" --target 4000 --cycles 3 -o "$W/h.mesh" --json
 n=$($PY -c "import json,sys; print(json.load(open(sys.argv[1]))['after']['elements'])" "$W/out")
 [ "$n" -ge 3400 ] && [ "$n" -le 4600 ] && pass "hde count $n within 15% of 4000" || fail "hde count $n"
-expect_rc 2 "hde --field on tetrahedra refused (not yet)" "$ANISO" hde "$W/c.mesh" --field "$W/c.sol" --target 4000 -o "$W/h2.mesh"
+# the same layer as a P1 field at the vertices (recovered gradient and Hessian)
+$PY - "$W/c.mesh" "$W/c.sol" <<'PYEOF'
+import math, sys
+lines = open(sys.argv[1]).read().split("\n")
+i = lines.index("Vertices"); n = int(lines[i + 1])
+vals = []
+for k in range(n):
+    x, y, z = map(float, lines[i + 2 + k].split()[:3])
+    vals.append(math.tanh(20 * (math.sqrt((x - .5) ** 2 + (y - .5) ** 2 + (z - .5) ** 2) - 0.3)))
+open(sys.argv[2], "w").write("MeshVersionFormatted 2\nDimension 3\nSolAtVertices\n%d\n1 1\n%s\nEnd\n" % (n, "\n".join("%.17g" % v for v in vals)))
+PYEOF
+expect_rc 0 "hde --field on tetrahedra" "$ANISO" hde "$W/c.mesh" --field "$W/c.sol" --target 4000 --cycles 3 -o "$W/h2.mesh" --json
+n=$($PY -c "import json,sys; print(json.load(open(sys.argv[1]))['after']['elements'])" "$W/out")
+[ "$n" -ge 3400 ] && [ "$n" -le 4600 ] && pass "hde --field count $n within 15% of 4000" || fail "hde --field count $n"
+expect_rc 2 "hde with both --function and --field refused" "$ANISO" hde "$W/c.mesh" --field "$W/c.sol" --function x --target 4000 -o "$W/h3.mesh"
 "$ANISO" generate square 4 -o "$W/s.mesh" >/dev/null
 expect_rc 2 "z on a planar mesh refused" "$ANISO" adapt "$W/s.mesh" --function "x + z" --target 100 -o "$W/z.mesh"
 grep -q "uses z on a planar mesh" "$W/err" && pass "z named" || fail "z: $(head -c 200 "$W/err")"
