@@ -78,9 +78,7 @@ int run_adapt_parametric(AdaptArgs& a) {
     j["hausd"] = r.hausd;
     j["after"] = summary_json(r.after);
     j["distance"] = distance_json(d);
-    j["seconds_total"] = total.seconds();
-    j["targets_met"] = r.unmet.empty();
-    if (!r.unmet.empty()) j["unmet"] = r.unmet;
+    put_outcome(j, r.unmet, total.seconds());
     std::printf("%s\n", j.dump().c_str());
   } else if (a.verbose >= 1) {
     std::printf("parametric  (%s) on [%g, %g] x [%g, %g], Hausdorff bound %.3g\n%s", a.parametric.c_str(), po.u0, po.u1, po.v0,
@@ -88,11 +86,7 @@ int run_adapt_parametric(AdaptArgs& a) {
     std::printf("%s", distance_text(d).c_str());
     std::printf("  time         %.3fs\n", total.seconds());
   }
-  if (!r.unmet.empty()) {
-    std::fprintf(stderr, "aniso: targets not fully met: %s\n", r.unmet.c_str());
-    return kUnmet;
-  }
-  return kDone;
+  return finish_outputs(r.unmet);
 }
 
 /// aniso adapt SURFACE.mesh --surface F: a surface mesh to its curvature metric (adapt_surface.hpp).
@@ -139,9 +133,7 @@ int run_adapt_surface(AdaptArgs& a, const Mesh& in) {
     j["distance"] = distance_json(d);
     j["passes"] = r.engine.passes;
     j["converged"] = r.engine.converged;
-    j["seconds_total"] = total.seconds();
-    j["targets_met"] = r.unmet.empty();
-    if (!r.unmet.empty()) j["unmet"] = r.unmet;
+    put_outcome(j, r.unmet, total.seconds());
     std::printf("%s\n", j.dump().c_str());
   } else if (a.verbose >= 1) {
     const std::string geometry = a.surface.empty() ? "the input made smooth (its PN patches; no --surface)" : a.surface;
@@ -151,11 +143,7 @@ int run_adapt_surface(AdaptArgs& a, const Mesh& in) {
     std::printf("%s", distance_text(d).c_str());
     std::printf("  time         %.3fs (%d passes)\n", total.seconds(), r.engine.passes);
   }
-  if (!r.unmet.empty()) {
-    std::fprintf(stderr, "aniso: targets not fully met: %s\n", r.unmet.c_str());
-    return kUnmet;
-  }
-  return kDone;
+  return finish_outputs(r.unmet);
 }
 
 /// Writes the mesh, its metric (inside a .msh, else the .sol beside it) and the optional
@@ -230,18 +218,12 @@ int run_adapt_function(AdaptArgs& a) {
                              {"flagged", s.flagged}, {"in_band", s.in_band}, {"q_min", s.q_min}, {"q_mean", s.q_mean},
                              {"error_max", s.error_max}, {"error_l2", s.error_l2}, {"seconds", s.seconds},
                              {"remade_for_count", s.remade}});
-    j["seconds_total"] = total.seconds();
-    j["targets_met"] = r.unmet.empty();
-    if (!r.unmet.empty()) j["unmet"] = r.unmet;
+    put_outcome(j, r.unmet, total.seconds());
     std::printf("%s\n", j.dump().c_str());
   } else if (a.verbose >= 1) {
     std::printf("%s  time         %.3fs\n", r.last.after.text("output " + a.output).c_str(), total.seconds());
   }
-  if (!r.unmet.empty()) {
-    std::fprintf(stderr, "aniso: targets not fully met: %s\n", r.unmet.c_str());
-    return kUnmet;
-  }
-  return kDone;
+  return finish_outputs(r.unmet);
 }
 
 /// MMG's -val: the parameters and their defaults.
@@ -357,11 +339,7 @@ int run_adapt(AdaptArgs& a) {
       std::printf("  boundary     edges within %.3g of the curved boundary (--hausd %g)\n", res.boundary_deviation,
                   a.opt.hausd);
   }
-  if (!res.unmet.empty()) {
-    std::fprintf(stderr, "aniso: targets not fully met: %s\n", res.unmet.c_str());
-    return kUnmet;
-  }
-  return kDone;
+  return finish_outputs(res.unmet);
 }
 
 }  // namespace

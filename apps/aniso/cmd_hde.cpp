@@ -63,11 +63,7 @@ int run_hde_surface(HdeArgs& a, const Mesh& in, const Stopwatch& total) {
     std::printf("%s", distance_text(d).c_str());
     std::printf("  time         %.3f s\n", total.seconds());
   }
-  if (!r.unmet.empty()) {
-    std::fprintf(stderr, "aniso: targets not fully met: %s\n", r.unmet.c_str());
-    return kUnmet;
-  }
-  return kDone;
+  return finish_outputs(r.unmet);
 }
 
 /// The first scalar field of --field, every value finite.
@@ -143,11 +139,7 @@ int run_hde(HdeArgs& a) {
                   r.anisotropy_max, r.anisotropy_mean, r.sigma_max, r.sigma_mean);
     std::printf("  time         %.3f s\n", total.seconds());
   }
-  if (!r.unmet.empty()) {
-    std::fprintf(stderr, "aniso: targets not fully met: %s\n", r.unmet.c_str());
-    return kUnmet;
-  }
-  return kDone;
+  return finish_outputs(r.unmet);
 }
 
 }  // namespace

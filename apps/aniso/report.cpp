@@ -1,5 +1,8 @@
 #include "report.hpp"
 
+#include "adapt/adapt_surface.hpp"
+#include "cli.hpp"
+
 #include <cstdio>
 
 namespace aniso::cli {
@@ -57,6 +60,18 @@ std::string distance_text(const SurfaceDistance& d) {
   std::snprintf(line, sizeof line, "  distance     to the surface max %.3g mean %.3g, surface to mesh max %.3g; normals within %.1f deg\n",
                 d.to_surface_max, d.to_surface_mean, d.to_mesh_max, d.normal_angle_max_deg);
   return line;
+}
+
+int finish_outputs(const std::string& unmet) {
+  if (unmet.empty()) return kDone;
+  std::fprintf(stderr, "aniso: targets not fully met: %s\n", unmet.c_str());
+  return kUnmet;
+}
+
+void put_outcome(nlohmann::json& j, const std::string& unmet, double seconds) {
+  j["seconds_total"] = seconds;
+  j["targets_met"] = unmet.empty();
+  if (!unmet.empty()) j["unmet"] = unmet;
 }
 
 }  // namespace aniso::cli

@@ -4,9 +4,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "adapt/adapt_surface.hpp"
 
 #include "adapt/adapt_to_metric.hpp"
+
+namespace aniso {
+struct SurfaceDistance;  // adapt/adapt_surface.hpp
+}
 
 namespace aniso::cli {
 
@@ -14,6 +17,10 @@ nlohmann::json summary_json(const MeshSummary& s);
 /// A surface's distance to its geometry (adapt, hde, stats on surfaces): the JSON object and the
 /// summary's line ("  distance     ...", with its newline).
 nlohmann::json distance_json(const SurfaceDistance& d);
+/// The end of a command that wrote its outputs: kDone, or kUnmet with the reason on stderr.
+int finish_outputs(const std::string& unmet);
+/// The JSON's closing members: seconds_total, targets_met and (when some were not) unmet.
+void put_outcome(nlohmann::json& j, const std::string& unmet, double seconds);
 std::string distance_text(const SurfaceDistance& d);
 
 /// What an adaptation run reports, whichever engine ran (planar or volume).

@@ -271,20 +271,15 @@ SurfaceHdeResult adapt_surface_hde(const Mesh& mesh, const SurfaceHdeOptions& op
   Mesh current = setup.start;
   const int cycles = opt.length > 0 ? 1 : std::max(1, opt.cycles);
   for (int cycle = 0; cycle < cycles; ++cycle) {
-    // the lifted area over the current mesh, the normals from the geometry
+    // the lifted area over the current mesh: every vertex lifted once, by the model itself
+    const SurfaceEmbeddingModel lift(geometry, res.weight, 1.0);
+    std::vector<SurfacePoint> lifted(current.n_vertices());
+    for (Index v = 0; v < current.n_vertices(); ++v) lifted[v] = lift.make(vertex(current, v), SurfacePoint{});
     double area = 0;
     for (Index t = 0; t < current.n_triangles(); ++t) {
-      double u[2][6];
-      const Vec3 x0 = vertex(current, current.triangles[3 * t]);
-      const Vec3 n0 = geometry.normal(x0);
-      for (int k = 0; k < 2; ++k) {
-        const Vec3 x = vertex(current, current.triangles[3 * t + k + 1]);
-        const Vec3 dx = x - x0, dn = geometry.normal(x) - n0;
-        for (int c = 0; c < 3; ++c) u[k][c] = dx[c], u[k][3 + c] = res.weight * dn[c];
-      }
-      double g00 = 0, g11 = 0, g01 = 0;
-      for (int c = 0; c < 6; ++c) g00 += u[0][c] * u[0][c], g11 += u[1][c] * u[1][c], g01 += u[0][c] * u[1][c];
-      area += 0.5 * std::sqrt(std::fmax(0.0, g00 * g11 - g01 * g01));
+      const SurfacePoint* p[3] = {&lifted[current.triangles[3 * t]], &lifted[current.triangles[3 * t + 1]],
+                                  &lifted[current.triangles[3 * t + 2]]};
+      area += lift.lifted_area(p);
     }
     res.lifted_area = area;
     if (opt.length > 0) res.length = opt.length;

@@ -77,16 +77,27 @@ class SurfaceEmbeddingModel {
   }
   double local_length(const Point& p, const Vec3& d) const { return std::sqrt(quad_form(local_metric(p), d)); }
 
-  /// The smaller of the mean ratio of the lifted triangle in R⁶ and of the triangle in the mean
-  /// induced metric (unsigned: the surface's validity policy tells a fold).
-  double quality(const Point* const* p) const {
+  /// The Gram matrix (g00, g11, g01) of the lifted triangle's edges from p[0], in R⁶ (not over L).
+  void lifted_gram(const Point* const* p, double& g00, double& g11, double& g01) const {
     double u[2][6];
     for (int k = 0; k < 2; ++k) {
       const Vec3 dx = p[k + 1]->x - p[0]->x, dn = p[k + 1]->n - p[0]->n;
       for (int c = 0; c < 3; ++c) u[k][c] = dx[c], u[k][3 + c] = w_ * dn[c];
     }
-    double g00 = 0, g11 = 0, g01 = 0;
+    g00 = g11 = g01 = 0;
     for (int c = 0; c < 6; ++c) g00 += u[0][c] * u[0][c], g11 += u[1][c] * u[1][c], g01 += u[0][c] * u[1][c];
+  }
+  /// The area of the lifted triangle in R⁶ (what the target length is made from).
+  double lifted_area(const Point* const* p) const {
+    double g00, g11, g01;
+    lifted_gram(p, g00, g11, g01);
+    return 0.5 * std::sqrt(std::fmax(0.0, g00 * g11 - g01 * g01));
+  }
+  /// The smaller of the mean ratio of the lifted triangle in R⁶ and of the triangle in the mean
+  /// induced metric (unsigned: the surface's validity policy tells a fold).
+  double quality(const Point* const* p) const {
+    double g00, g11, g01;
+    lifted_gram(p, g00, g11, g01);
     const double sum = g00 + g11 + (g00 + g11 - 2 * g01);
     const double q_lift = mean_ratio<2>(0.5 * std::sqrt(std::fmax(0.0, g00 * g11 - g01 * g01)), sum);
     const Sym3 g = (1.0 / 3.0) * (local_metric(*p[0]) + local_metric(*p[1]) + local_metric(*p[2]));
