@@ -8,7 +8,10 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "fem/element.hpp"
 #include "fem/mesh_view.hpp"
+#include "mesh/hilbert_3d.hpp"
+#include "mesh/locate_3d.hpp"
 
 namespace aniso {
 namespace {
@@ -130,8 +133,67 @@ std::vector<double> P1Interpolator::interpolate(const std::vector<double>& value
   return out;
 }
 
+namespace {
+
+/// The tetrahedral transfer: the same walk-in-Hilbert-order scheme with the 3D locator. The
+/// locator needs positively oriented tetrahedra; a mesh read from a file may have either
+/// orientation, so a negative one is reordered in a copy (the values are per vertex, unaffected).
+std::vector<double> transfer_tets(const Mesh& from, const std::vector<double>& values, int ncomp, const Mesh& to,
+                                  const TransferOptions& options, TransferStats* stats) {
+  const char* who = "P1 transfer";
+  const fem_detail::MeshView<3> m = fem_detail::checked_view<3>(from, who);
+  if (to.dim != 3 || to.xyz.size() != static_cast<size_t>(to.n_vertices()) * 3)
+    throw InputError(std::string(who) + ": the target of a tetrahedral transfer must have 3 coordinates per vertex");
+  std::vector<Index> tets(from.tetrahedra);
+  for (Index t = 0; t < m.n_cells; ++t) {
+    P1Element<3> e;
+    if (!make_p1_element<3>(m.xyz, m.cell(t), e))
+      throw InputError(std::string(who) + ": tetrahedron " + std::to_string(t + 1) + " is degenerate");
+    if (e.signed_det < 0) std::swap(tets[4 * static_cast<size_t>(t) + 2], tets[4 * static_cast<size_t>(t) + 3]);
+  }
+  const TetLocator locator(from.xyz, tets);
+  const size_t n = static_cast<size_t>(to.n_vertices());
+  std::vector<Index> order;
+  if (options.order == PointOrder::kHilbert) order = hilbert_order_3d(to.xyz.data(), to.n_vertices());
+  TransferStats st;
+  st.n_points = static_cast<Index>(n);
+  std::vector<double> out(n * ncomp);
+  Index hint = kNone;
+  for (size_t k = 0; k < n; ++k) {
+    const size_t i = order.empty() ? k : static_cast<size_t>(order[k]);
+    const double* p = &to.xyz[3 * i];
+    const TetLocation loc = locator.locate(p, hint);
+    ANISO_CHECK(loc.tet != kNone, "P1 transfer: point location failed");
+    hint = loc.tet;
+    const Index* tet = &tets[4 * static_cast<size_t>(loc.tet)];
+    if (!loc.inside) {
+      double q[3] = {0, 0, 0};
+      for (int j = 0; j < 4; ++j)
+        for (int a = 0; a < 3; ++a) q[a] += loc.bary[j] * from.point(tet[j])[a];
+      ++st.n_outside;
+      st.max_outside_distance = std::max(st.max_outside_distance, std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]));
+    }
+    for (int c = 0; c < ncomp; ++c) {
+      double s = 0;
+      for (int j = 0; j < 4; ++j) s += loc.bary[j] * values[static_cast<size_t>(tet[j]) * ncomp + c];
+      out[i * ncomp + c] = s;
+    }
+  }
+  if (stats) *stats = st;
+  return out;
+}
+
+}  // namespace
+
 std::vector<double> transfer_p1(const Mesh& from, const std::vector<double>& values, int ncomp, const Mesh& to,
                                 const TransferOptions& options, TransferStats* stats) {
+  if (fem_detail::fem_dimension(from, "P1 transfer") == 3) {
+    if (ncomp < 1) throw InputError("P1 transfer: ncomp = " + std::to_string(ncomp) + " must be >= 1");
+    if (values.size() != static_cast<size_t>(from.n_vertices()) * ncomp)
+      throw InputError("P1 transfer: " + std::to_string(values.size()) + " values for " +
+                       std::to_string(from.n_vertices()) + " vertices with " + std::to_string(ncomp) + " components");
+    return transfer_tets(from, values, ncomp, to, options, stats);
+  }
   if (to.dim != 2) throw InputError("P1 transfer: the target mesh must be planar (dim 2), got dim " + std::to_string(to.dim));
   if (to.xyz.size() != static_cast<size_t>(to.n_vertices()) * 2)
     throw InputError("P1 transfer: the target mesh has " + std::to_string(to.xyz.size()) + " coordinates for " +

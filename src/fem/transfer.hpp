@@ -1,6 +1,7 @@
 #pragma once
-/// Transfer of P1 vertex fields from one planar triangle mesh to another (or to any points), by
-/// point location in the source mesh and linear interpolation in the containing triangle.
+/// Transfer of P1 vertex fields from one planar triangle mesh to another (or to any points), or
+/// from one tetrahedral mesh to another, by point location in the source mesh and linear
+/// interpolation in the containing cell.
 ///
 /// Location (mesh/locate.hpp TriangleLocator): a visibility walk across the source adjacency,
 /// started from the triangle of the previously located point; the points are visited in Hilbert
@@ -65,9 +66,10 @@ class P1Interpolator {
 };
 
 /// The P1 field `values` (from.n_vertices * ncomp, vertex-major: the ncomp values of vertex 0,
-/// then vertex 1, ...) of the planar mesh `from`, at the vertices of the planar mesh `to`
-/// (to.n_vertices * ncomp, same layout). Throws InputError for non-planar meshes, a wrong
-/// values size, ncomp < 1.
+/// then vertex 1, ...) of the mesh `from` at the vertices of `to` (to.n_vertices * ncomp, same
+/// layout): planar triangle meshes, or tetrahedral meshes (located by TetLocator in 3D Hilbert
+/// order, either orientation accepted). Throws InputError for other meshes, a target of the
+/// other dimension, a wrong values size, ncomp < 1.
 std::vector<double> transfer_p1(const Mesh& from, const std::vector<double>& values, int ncomp, const Mesh& to,
                                 const TransferOptions& options = {}, TransferStats* stats = nullptr);
 

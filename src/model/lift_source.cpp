@@ -117,12 +117,21 @@ FieldLift::FieldLift(const Mesh& mesh, const std::vector<double>& values, Recove
     : FieldLift(mesh, values, std::move(d.gradient), std::move(d.hessian)) {}
 
 FieldLift3::FieldLift3(const Mesh& mesh, const std::vector<double>& values)
-    : xyz_(mesh.xyz), tet_(mesh.tetrahedra), f_(values), locator_(xyz_, tet_) {
-  ANISO_CHECK(mesh.dim == 3 && mesh.n_tetrahedra() > 0 && f_.size() == static_cast<size_t>(mesh.n_vertices()),
+    : FieldLift3(mesh, values, {}, {}) {}
+
+FieldLift3::FieldLift3(const Mesh& mesh, std::vector<double> values, std::vector<double> gradient,
+                       std::vector<double> hessian)
+    : xyz_(mesh.xyz), tet_(mesh.tetrahedra), f_(std::move(values)), g_(std::move(gradient)), h_(std::move(hessian)),
+      locator_(xyz_, tet_) {
+  const size_t n = static_cast<size_t>(mesh.n_vertices());
+  ANISO_CHECK(mesh.dim == 3 && mesh.n_tetrahedra() > 0 && f_.size() == n,
               "FieldLift3: one value per vertex of a tetrahedral mesh");
-  RecoveredDerivatives d = recover_derivatives(mesh, values);
-  g_ = std::move(d.gradient);
-  h_ = std::move(d.hessian);
+  if (g_.empty() && h_.empty()) {
+    RecoveredDerivatives d = recover_derivatives(mesh, f_);
+    g_ = std::move(d.gradient);
+    h_ = std::move(d.hessian);
+  }
+  ANISO_CHECK(g_.size() == 3 * n && h_.size() == 6 * n, "FieldLift3: 3 gradient and 6 Hessian values per vertex");
   shortest_edge_.resize(mesh.n_tetrahedra());
   for (Index t = 0; t < mesh.n_tetrahedra(); ++t) {
     double shortest = 1e300;

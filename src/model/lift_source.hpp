@@ -76,6 +76,9 @@ class ExpressionLift3 final : public LiftSource<3> {
 class FieldLift3 final : public LiftSource<3> {
  public:
   FieldLift3(const Mesh& mesh, const std::vector<double>& values);
+  /// With the derivatives given (gradient 3n, hessian 6n in Sym order), e.g. recovered and then
+  /// clipped by the caller.
+  FieldLift3(const Mesh& mesh, std::vector<double> values, std::vector<double> gradient, std::vector<double> hessian);
   // the locator refers to this object's arrays (as FieldLift's)
   FieldLift3(const FieldLift3&) = delete;
   FieldLift3& operator=(const FieldLift3&) = delete;

@@ -59,33 +59,52 @@ Mesh read_mesh_spec(const Reader& r, const json& j) {
     if (p.is_relative()) p = std::filesystem::path(r.path()).parent_path() / p;
     return read_mesh(p.string());
   }
-  if (!j.is_object()) r.fail("mesh", "expected a file name or {\"square\": N} or {\"box\": [...], \"n\": [...]}");
-  r.only_keys(j, "mesh", {"square", "box", "n"});
-  if (j.contains("square")) {
-    const double n = r.number(j["square"], "mesh.square");
-    if (n < 1 || n > 4000 || n != static_cast<int>(n)) r.fail("mesh.square", "expected an integer in [1, 4000]");
-    return square_grid(static_cast<int>(n), static_cast<int>(n));
+  if (!j.is_object())
+    r.fail("mesh", "expected a file name or {\"square\": N}, {\"cube\": N} or {\"box\": [...], \"n\": [...]}");
+  r.only_keys(j, "mesh", {"square", "cube", "box", "n"});
+  for (const char* key : {"square", "cube"}) {
+    if (!j.contains(key)) continue;
+    const std::string name = std::string("mesh.") + key;
+    const double n = r.number(j[key], name);
+    const int most = key[0] == 's' ? 4000 : 200;
+    if (n < 1 || n > most || n != static_cast<int>(n))
+      r.fail(name, "expected an integer in [1, " + std::to_string(most) + "]");
+    const int k = static_cast<int>(n);
+    return key[0] == 's' ? square_grid(k, k) : cube_grid(k, k, k);
   }
-  if (!j.contains("box") || !j["box"].is_array() || j["box"].size() != 4) r.fail("mesh.box", "expected [x0, y0, x1, y1]");
-  if (!j.contains("n") || !j["n"].is_array() || j["n"].size() != 2) r.fail("mesh.n", "expected [nx, ny]");
-  double b[4];
-  for (int k = 0; k < 4; ++k) b[k] = r.number(j["box"][k], "mesh.box");
-  const double nx = r.number(j["n"][0], "mesh.n"), ny = r.number(j["n"][1], "mesh.n");
-  if (!(b[2] > b[0] && b[3] > b[1])) r.fail("mesh.box", "needs x1 > x0 and y1 > y0");
-  if (nx < 1 || ny < 1 || nx > 4000 || ny > 4000) r.fail("mesh.n", "expected integers in [1, 4000]");
-  return square_grid(static_cast<int>(nx), static_cast<int>(ny), b[0], b[1], b[2], b[3]);
+  // a box [x0, y0, x1, y1] with n [nx, ny] (triangles), or [x0, y0, z0, x1, y1, z1] with
+  // [nx, ny, nz] (the Kuhn split into tetrahedra)
+  if (!j.contains("box") || !j["box"].is_array() || (j["box"].size() != 4 && j["box"].size() != 6))
+    r.fail("mesh.box", "expected [x0, y0, x1, y1] or [x0, y0, z0, x1, y1, z1]");
+  const int d = static_cast<int>(j["box"].size()) / 2;
+  if (!j.contains("n") || !j["n"].is_array() || static_cast<int>(j["n"].size()) != d)
+    r.fail("mesh.n", d == 2 ? "expected [nx, ny]" : "expected [nx, ny, nz]");
+  double lo[3], hi[3];
+  int n[3];
+  for (int k = 0; k < d; ++k) {
+    lo[k] = r.number(j["box"][k], "mesh.box");
+    hi[k] = r.number(j["box"][k + d], "mesh.box");
+    if (!(hi[k] > lo[k])) r.fail("mesh.box", "needs every upper bound above its lower bound");
+    const double nk = r.number(j["n"][k], "mesh.n");
+    if (nk < 1 || nk > (d == 2 ? 4000 : 200) || nk != static_cast<int>(nk))
+      r.fail("mesh.n", d == 2 ? "expected integers in [1, 4000]" : "expected integers in [1, 200]");
+    n[k] = static_cast<int>(nk);
+  }
+  return d == 2 ? square_grid(n[0], n[1], lo[0], lo[1], hi[0], hi[1]) : cube_grid(n[0], n[1], n[2], lo, hi);
 }
 
-void read_equation(const Reader& r, const json& j, Problem& p) {
+void read_equation(const Reader& r, const json& j, int dim, Problem& p) {
   if (!j.is_object()) r.fail("equation", "expected an object");
   r.only_keys(j, "equation", {"mu", "beta", "sigma", "f"});
   if (j.contains("mu")) p.mu = r.coefficient(j["mu"], "equation.mu");
   if (j.contains("sigma")) p.sigma = r.coefficient(j["sigma"], "equation.sigma");
   if (j.contains("f")) p.f = r.coefficient(j["f"], "equation.f");
   if (j.contains("beta")) {
-    if (!j["beta"].is_array() || j["beta"].size() != 2) r.fail("equation.beta", "expected [bx, by]");
-    p.beta.components = {r.coefficient(j["beta"][0], "equation.beta[0]"),
-                         r.coefficient(j["beta"][1], "equation.beta[1]")};
+    if (!j["beta"].is_array() || static_cast<int>(j["beta"].size()) != dim)
+      r.fail("equation.beta", dim == 2 ? "expected [bx, by] on a planar mesh" : "expected [bx, by, bz] on a tetrahedral mesh");
+    p.beta.components.clear();
+    for (int k = 0; k < dim; ++k)
+      p.beta.components.push_back(r.coefficient(j["beta"][k], "equation.beta[" + std::to_string(k) + "]"));
   }
 }
 
@@ -161,10 +180,23 @@ ProblemFile read_problem_file(const std::string& path) {
   if (j.contains("name") && j["name"].is_string()) pf.name = j["name"].get<std::string>();
   if (!j.contains("mesh")) r.fail("mesh", "missing");
   pf.mesh = read_mesh_spec(r, j["mesh"]);
-  if (pf.mesh.dim != 2) r.fail("mesh", "aniso solve works on planar meshes");
-  if (j.contains("equation")) read_equation(r, j["equation"], pf.problem);
+  const bool planar = pf.mesh.dim == 2 && pf.mesh.n_triangles() > 0 && pf.mesh.n_tetrahedra() == 0;
+  const bool volume = pf.mesh.dim == 3 && pf.mesh.n_tetrahedra() > 0;
+  if (!planar && !volume) r.fail("mesh", "aniso solve works on planar triangle meshes and tetrahedral meshes");
+  if (j.contains("equation")) read_equation(r, j["equation"], pf.mesh.dim, pf.problem);
   if (!j.contains("boundary")) r.fail("boundary", "missing");
   read_boundary(r, j["boundary"], pf.problem);
+  {
+    // a mistyped ref would otherwise be found only by the first solve, in a message that cannot
+    // name this file
+    const std::vector<int>& refs = volume ? pf.mesh.triangle_ref : pf.mesh.edge_ref;
+    const std::set<int> present(refs.begin(), refs.end());
+    for (size_t k = 0; k < pf.problem.bcs.size(); ++k)
+      if (!present.count(pf.problem.bcs[k].ref))
+        r.fail("boundary[" + std::to_string(k) + "].ref",
+               "no boundary " + std::string(volume ? "triangle" : "edge") + " of the mesh has ref " +
+                   std::to_string(pf.problem.bcs[k].ref));
+  }
   if (j.contains("supg")) {
     const std::string s = j["supg"].is_string() ? j["supg"].get<std::string>() : "";
     if (s == "auto") pf.problem.supg = SupgMode::kAuto;

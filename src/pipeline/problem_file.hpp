@@ -1,10 +1,12 @@
 #pragma once
 /// Problem files of `aniso solve`: a JSON description of a steady convection–diffusion–reaction
-/// problem on a planar mesh and of the adaptation loop around it (docs/problems.md).
+/// problem on a planar triangle mesh or a tetrahedral mesh and of the adaptation loop around it
+/// (docs/problems.md).
 ///
 ///   {
 ///     "name": "two boundary layers",
-///     "mesh": {"square": 20}                      // or {"box": [x0, y0, x1, y1], "n": [nx, ny]}
+///     "mesh": {"square": 20}                      // or {"box": [x0, y0, x1, y1], "n": [nx, ny]},
+///                                                 // {"cube": 10}, {"box": [6 numbers], "n": [3]}
 ///                                                 // or "start.mesh" (relative to this file)
 ///     "equation": {"mu": 1e-3, "beta": [1, 1], "sigma": 0, "f": "..."},   // numbers or expressions
 ///     "boundary": [{"ref": 1, "dirichlet": 0}, {"ref": 2, "neumann": 0}, ...],

@@ -26,19 +26,32 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+/// Whether the loop runs on tetrahedra (else planar triangles): read_problem_file checked it.
+bool on_tets(const Mesh& mesh) { return mesh.dim == 3; }
+
+Index n_cells(const Mesh& mesh) { return on_tets(mesh) ? mesh.n_tetrahedra() : mesh.n_triangles(); }
+const Index* cell(const Mesh& mesh, Index c) {
+  return on_tets(mesh) ? &mesh.tetrahedra[4 * static_cast<size_t>(c)] : &mesh.triangles[3 * static_cast<size_t>(c)];
+}
+double cell_measure(const Mesh& mesh, Index c) {
+  return on_tets(mesh) ? tetrahedron_volume(mesh, c) : triangle_area(mesh, c);
+}
+
 double l2_difference(const Mesh& mesh, const std::vector<double>& a, const std::vector<double>& b) {
-  // ∫ (a − b)² with the P1 mass matrix of each triangle (exact for the P1 difference)
+  // ∫ (a − b)² with the P1 mass matrix of each cell, ∫ φ_i φ_j = |K| (1 + δ_ij) / ((d+1)(d+2)):
+  // exact for the P1 difference
+  const int k = on_tets(mesh) ? 4 : 3;
+  const double denominator = k * (k + 1);
   double s = 0;
-  for (Index t = 0; t < mesh.n_triangles(); ++t) {
-    const Index* v = &mesh.triangles[3 * static_cast<size_t>(t)];
-    const double area = triangle_area(mesh, t);
-    double d[3], sum = 0, sq = 0;
-    for (int k = 0; k < 3; ++k) {
-      d[k] = a[v[k]] - b[v[k]];
-      sum += d[k];
-      sq += d[k] * d[k];
+  for (Index c = 0; c < n_cells(mesh); ++c) {
+    const Index* v = cell(mesh, c);
+    double sum = 0, sq = 0;
+    for (int i = 0; i < k; ++i) {
+      const double d = a[v[i]] - b[v[i]];
+      sum += d;
+      sq += d * d;
     }
-    s += area / 12.0 * (sq + sum * sum);
+    s += cell_measure(mesh, c) / denominator * (sq + sum * sum);
   }
   return std::sqrt(s);
 }
@@ -61,7 +74,7 @@ Mesh next_by_metric(const Mesh& mesh, const RecoveredDerivatives& d, const LoopS
   ao.hmin = loop.hmin;
   if (loop.hmax > 0) ao.hmax = loop.hmax;
   ao.log.verbosity = 0;
-  AdaptToMetricResult r = adapt_to_metric<2>(mesh, hm.metric, "recovered Hessian metric", ao);
+  AdaptToMetricResult r = adapt_to_metric(mesh, hm.metric, "recovered Hessian metric", ao);
   cy.adapt_s = sw.seconds();
   return std::move(r.mesh);
 }
@@ -77,11 +90,12 @@ void clip_to_area_quantile(const Mesh& mesh, std::vector<double>& v, int k, doub
   if (n == 0) return;
   std::vector<double> weight(n, 0.0);
   double total = 0;
-  for (Index t = 0; t < mesh.n_triangles(); ++t) {
-    const Index* tv = &mesh.triangles[3 * static_cast<size_t>(t)];
-    const double area = triangle_area(mesh, t);
-    for (int c = 0; c < 3; ++c) weight[tv[c]] += area / 3;
-    total += area;
+  const int corners = on_tets(mesh) ? 4 : 3;
+  for (Index c = 0; c < n_cells(mesh); ++c) {
+    const Index* cv = cell(mesh, c);
+    const double measure = cell_measure(mesh, c);
+    for (int i = 0; i < corners; ++i) weight[cv[i]] += measure / corners;
+    total += measure;
   }
   std::vector<std::pair<double, double>> by_norm(n);  // (norm, area)
   std::vector<double> norms(n);
@@ -107,9 +121,9 @@ void clip_to_area_quantile(const Mesh& mesh, std::vector<double>& v, int k, doub
 Mesh next_by_hde(const Mesh& mesh, const std::vector<double>& u, RecoveredDerivatives& d, const LoopSpec& loop,
                  double requested, SolveCycle& cy) {
   Stopwatch sw;
-  clip_to_area_quantile(mesh, d.gradient, 2, 1e-3);
-  clip_to_area_quantile(mesh, d.hessian, 3, 1e-3);
-  const FieldLift lift(mesh, u, std::move(d.gradient), std::move(d.hessian));
+  const int dim = on_tets(mesh) ? 3 : 2;
+  clip_to_area_quantile(mesh, d.gradient, dim, 1e-3);
+  clip_to_area_quantile(mesh, d.hessian, dim == 3 ? 6 : 3, 1e-3);
   HdeOptions ho;
   ho.target = requested;
   ho.strength = loop.strength;
@@ -120,7 +134,14 @@ Mesh next_by_hde(const Mesh& mesh, const std::vector<double>& u, RecoveredDeriva
   // the problem's hmin, or 1e-5 of the domain, so that noise cannot ask for slivers
   ho.hmin = loop.hmin > 0 ? loop.hmin : 1e-5;
   ho.log.verbosity = 0;
-  HdeResult r = adapt_hde(mesh, lift, ho);
+  HdeResult r;
+  if (dim == 3) {
+    const FieldLift3 lift(mesh, u, std::move(d.gradient), std::move(d.hessian));
+    r = adapt_hde_volume(mesh, lift, ho);
+  } else {
+    const FieldLift lift(mesh, u, std::move(d.gradient), std::move(d.hessian));
+    r = adapt_hde(mesh, lift, ho);
+  }
   cy.adapt_s = sw.seconds();
   return std::move(r.mesh);
 }
@@ -158,7 +179,7 @@ SolveLoopResult solve_adapt_loop(const ProblemFile& pf, const std::function<void
     }
     res.u = sol.u;
     cy.solve_s = sw.seconds();
-    cy.elements = mesh.n_triangles();
+    cy.elements = n_cells(mesh);
     cy.vertices = mesh.n_vertices();
     cy.requested = counts.request();
     cy.change = previous.empty() ? kNaN : l2_difference(mesh, sol.u, previous);
@@ -177,7 +198,7 @@ SolveLoopResult solve_adapt_loop(const ProblemFile& pf, const std::function<void
     sw.restart();
     previous = transfer_p1(mesh, sol.u, 1, next);
     cy.transfer_s = sw.seconds();
-    counts.observe(counts.request(), std::max<double>(1, next.n_triangles()));
+    counts.observe(counts.request(), std::max<double>(1, n_cells(next)));
     if (on_cycle) on_cycle(cy);
     res.cycles.push_back(cy);
     last_good = std::move(mesh);

@@ -42,6 +42,24 @@ assert all(c["elements"] < 2 * 1500 for c in r["cycles"]), [c["elements"] for c 
 PY
 done
 
+# tetrahedra: the 3D example, small, both methods; the solution files are 3D
+expect_rc 0 "3D boundary layers, 2 cycles to 3000 tets" "$ANISO" solve "$SRC/examples/boundary_layers_3d.json" -o "$W/bl3" --cycles 2 --target 3000 --json
+$PY - "$W/out" "$W/bl3/solution.mesh" <<'PY' && pass "3D report: count within 15%, half the start's tets at a third of its e_tot, a tetrahedral mesh written" || fail "3D report: $(head -c 400 "$W/out")"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert abs(r["elements"] / 3000 - 1) < 0.15, r["elements"]
+assert r["e_tot"] < r["cycles"][0]["e_tot"] / 3, (r["e_tot"], r["cycles"][0]["e_tot"])
+text = open(sys.argv[2]).read()
+import re
+assert "Tetrahedra" in text and re.search(r"Dimension\s+3", text), "not a 3D tetrahedral mesh"
+PY
+expect_rc 0 "the 3D solution by aniso compare --exact" "$ANISO" compare "$W/bl3/solution.mesh" "$W/bl3/u.sol" --json \
+  --exact "$($PY -c "import json, sys; print(json.load(open(sys.argv[1]))['exact'])" "$SRC/examples/boundary_layers_3d.json")"
+"$ANISO" solve "$SRC/examples/boundary_layers_3d.json" --method hde -o "$W/bl3h" --cycles 1 --target 3000 --json >"$W/out" 2>"$W/err"
+rc=$?; [ $rc -le 1 ] && grep -q '"e_tot"' "$W/out" && ! grep -q '"unmet"' "$W/out" && pass "3D by HDE: one cycle solved (exit $rc)" || fail "3D by HDE: exit $rc: $(cat "$W/err")"
+printf '%s\n' '{"mesh": {"box": [0, 0, 0, 2, 1, 1], "n": [4, 2, 2]}, "equation": {"f": 1}, "boundary": [{"ref": 1, "dirichlet": 0}, {"ref": 6, "neumann": "x"}], "adapt": {"target": 2000, "cycles": 2}}' >"$W/box3.json"
+expect_rc 0 "a 3D box with Dirichlet and Neumann faces" "$ANISO" solve "$W/box3.json" -o "$W/box3" -v 0
+
 # bad problem files: exit 2, one line naming the file and the key, nothing written
 bad() {  # NAME EXPECTED-TEXT JSON
   printf '%s\n' "$3" >"$W/$1.json"
@@ -60,5 +78,10 @@ bad bad_expression "equation.f" '{"mesh": {"square": 4}, "boundary": [{"ref": 1,
 bad bad_method "adapt.method" '{"mesh": {"square": 4}, "boundary": [{"ref": 1, "dirichlet": 0}], "adapt": {"method": "magic"}}'
 bad both_conditions "dirichlet" '{"mesh": {"square": 4}, "boundary": [{"ref": 1, "dirichlet": 0, "neumann": 1}]}'
 bad bad_target "adapt.target" '{"mesh": {"square": 4}, "boundary": [{"ref": 1, "dirichlet": 0}], "adapt": {"target": -3}}'
+bad beta_2d_on_tets "bx, by, bz" '{"mesh": {"cube": 2}, "boundary": [{"ref": 1, "dirichlet": 0}], "equation": {"beta": [1, 1]}}'
+bad beta_3d_on_plane "bx, by]" '{"mesh": {"square": 2}, "boundary": [{"ref": 1, "dirichlet": 0}], "equation": {"beta": [1, 1, 1]}}'
+bad box_sizes "mesh.n" '{"mesh": {"box": [0, 0, 0, 1, 1, 1], "n": [2, 2]}, "boundary": []}'
+bad cube_too_fine "mesh.cube" '{"mesh": {"cube": 1000}, "boundary": []}'
+bad ref_missing_3d "no boundary triangle of the mesh has ref 9" '{"mesh": {"cube": 2}, "boundary": [{"ref": 9, "dirichlet": 0}]}'
 expect_rc 2 "missing problem file" "$ANISO" solve "$W/nope.json"
 finish

@@ -1,4 +1,4 @@
-// P1 transfer between planar meshes: exact for linear fields on random adapted-like meshes
+// P1 transfer between planar meshes (and tetrahedral ones, last tests): exact for linear fields on random adapted-like meshes
 // (graded, random diagonals, jittered, boundary vertices slid along the sides, points a round-off
 // outside), identity on the same mesh, non-convex domains, order independence, bad input.
 #include "fem/transfer.hpp"
@@ -243,6 +243,53 @@ TEST(Transfer, HilbertOrderIsAPermutationAndShortensTheTour) {
   EXPECT_LT(tour, 1.5 * std::sqrt(static_cast<double>(n)));
 }
 
+/// A Kuhn cube with its interior vertices jittered by up to a fifth of the spacing (the cells
+/// stay valid) and, when `flip`, every third tetrahedron listed with negative orientation.
+Mesh jittered_cube(int n, unsigned seed, bool flip) {
+  Mesh m = cube_grid(n, n, n);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.2 / n, 0.2 / n);
+  for (Index v = 0; v < m.n_vertices(); ++v) {
+    double* x = m.point(v);
+    bool interior = true;
+    for (int a = 0; a < 3; ++a) interior = interior && x[a] > 0 && x[a] < 1;
+    if (interior)
+      for (int a = 0; a < 3; ++a) x[a] += jitter(rng);
+  }
+  if (flip)
+    for (Index t = 0; t < m.n_tetrahedra(); t += 3) std::swap(m.tetrahedra[4 * t], m.tetrahedra[4 * t + 1]);
+  return m;
+}
+
+TEST(Transfer, TetrahedraLinearFieldsAreExactEitherOrientation) {
+  // Why both orientations: the 3D locator walks positively oriented tetrahedra only, and a mesh
+  // read from a file may list them either way.
+  const Mesh from = jittered_cube(5, 7, true), to = jittered_cube(7, 11, false);
+  std::vector<double> values(2 * static_cast<size_t>(from.n_vertices()));
+  auto fa = [](const double* x) { return 0.3 + 2.0 * x[0] - 5.0 * x[1] + 4.0 * x[2]; };
+  auto fb = [](const double* x) { return -1.0 + 1e3 * x[2] + 7.0 * x[1]; };
+  for (Index v = 0; v < from.n_vertices(); ++v) {
+    values[2 * v] = fa(from.point(v));
+    values[2 * v + 1] = fb(from.point(v));
+  }
+  TransferStats st;
+  const std::vector<double> out = transfer_p1(from, values, 2, to, {}, &st);
+  ASSERT_EQ(out.size(), 2 * static_cast<size_t>(to.n_vertices()));
+  double worst_a = 0, worst_b = 0;
+  for (Index v = 0; v < to.n_vertices(); ++v) {
+    worst_a = std::max(worst_a, std::abs(out[2 * v] - fa(to.point(v))));
+    worst_b = std::max(worst_b, std::abs(out[2 * v + 1] - fb(to.point(v))) / 1e3);
+  }
+  EXPECT_LT(worst_a, 1e-12);
+  EXPECT_LT(worst_b, 1e-12);
+  EXPECT_EQ(st.n_points, to.n_vertices());
+  EXPECT_LE(st.max_outside_distance, 1e-14);
+  // the same mesh: the identity, in any visiting order
+  EXPECT_EQ(transfer_p1(from, values, 2, from, {PointOrder::kGiven}), transfer_p1(from, values, 2, from));
+  for (size_t i = 0; i < values.size(); ++i)
+    ASSERT_NEAR(transfer_p1(from, values, 2, from)[i], values[i], 1e-12 * (1 + std::abs(values[i])));
+}
+
 TEST(Transfer, BadInputIsRefused) {
   const Mesh m = square_grid(2, 2);
   EXPECT_THROW(transfer_p1(m, std::vector<double>(9), 0, m), InputError);
@@ -251,6 +298,8 @@ TEST(Transfer, BadInputIsRefused) {
   const Mesh cube = cube_grid(1, 1, 1);
   EXPECT_THROW(transfer_p1(cube, std::vector<double>(8), 1, m), InputError);
   EXPECT_THROW(transfer_p1(m, std::vector<double>(9), 1, cube), InputError);
+  EXPECT_THROW(transfer_p1(cube, std::vector<double>(7), 1, cube), InputError);
+  EXPECT_THROW(transfer_p1(cube, std::vector<double>(8), 0, cube), InputError);
 }
 
 }  // namespace
