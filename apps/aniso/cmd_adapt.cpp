@@ -180,16 +180,6 @@ int run_adapt_function(AdaptArgs& a) {
   a.opt.detect_angles = !a.no_angle;
   a.opt.check_each_phase = a.check;
   a.opt.mesh_source = a.input;
-  a.h.hmin = a.opt.hmin;
-  a.h.hmax = a.opt.hmax;
-  a.h.hgrad = a.hgrad_given ? a.opt.hgrad : kFunctionGradation;
-  a.h.anisomax = a.opt.max_aspect;
-  FunctionAdaptOptions fo;
-  fo.metric = hessian_metric_options(a.h);
-  if (!a.hgrad_space.empty())  // else the Hessian metric's own rule (metric space; see hessian_metric.hpp)
-    fo.metric.hgrad_space = a.hgrad_space == "metric" ? GradationSpace::kMetric : GradationSpace::kMixed;
-  fo.adapt = a.opt;
-  fo.cycles = a.cycles;
   Stopwatch total;
   if (a.output.empty()) a.output = default_output_path(a.input);
   check_adapt_outputs(a);
@@ -201,6 +191,20 @@ int run_adapt_function(AdaptArgs& a) {
     throw InputError(a.input, 0, "aniso adapt --function adapts planar triangle meshes and tetrahedral meshes");
   if (!volume && f.depends_on(2)) throw InputError("--function", 0, "'" + f.text() + "' uses z on a planar mesh");
   if (volume && !a.svg.empty()) throw InputError("--svg", 0, "pictures are planar: use --vtu for a tetrahedral mesh");
+  a.h.hmin = a.opt.hmin;
+  a.h.hmax = a.opt.hmax;
+  a.h.hgrad = a.hgrad_given ? a.opt.hgrad : volume ? kFunctionGradation3d : kFunctionGradation;
+  a.h.anisomax = a.opt.max_aspect;
+  FunctionAdaptOptions fo;
+  fo.metric = hessian_metric_options(a.h);
+  // else the Hessian metric's own rule (metric space, see hessian_metric.hpp), mixed on tetrahedra
+  // (kFunctionGradation3d says why)
+  if (!a.hgrad_space.empty())
+    fo.metric.hgrad_space = a.hgrad_space == "metric" ? GradationSpace::kMetric : GradationSpace::kMixed;
+  else if (volume)
+    fo.metric.hgrad_space = GradationSpace::kMixed;
+  fo.adapt = a.opt;
+  fo.cycles = a.cycles;
   fo.hessian = function_hessian_options(a.h, volume ? 3 : 2);
   // progress on stderr, as every command's (stdout holds the result: the summary or the JSON)
   if (!a.json && a.verbose >= 1) fo.on_cycle = [](const CycleStats& s) { std::fprintf(stderr, "%s\n", cycle_line(s).c_str()); };
@@ -353,7 +357,7 @@ Command add_adapt(CLI::App& root) {
   app->add_option("-o,--output", args->output, "output mesh (.mesh, .meshb, .msh); default IN.o.mesh");
   app->add_option("--hmin", args->opt.hmin, "smallest size");
   app->add_option("--hmax", args->opt.hmax, "largest size (also the size when no metric is given)");
-  app->add_option("--hgrad", args->opt.hgrad, "gradation (default 1.3; with --function 1.5; -1: off)")
+  app->add_option("--hgrad", args->opt.hgrad, "gradation (default 1.3; with --function 1.5, on tetrahedra 2.5; -1: off)")
       ->each([args](const std::string&) { args->hgrad_given = true; });
   app->add_option("--hausd", args->opt.hausd, "max distance a boundary (a surface) may move (default 0.01; surfaces: --hausd-rel)")
       ->each([args](const std::string&) { args->hausd_given = true; });
@@ -365,7 +369,7 @@ Command add_adapt(CLI::App& root) {
   app->add_option("--lmax", args->opt.split_length, "split edges longer than this in the metric (default √2; collapse below 1/lmax)");
   app->add_option("--hgrad-space", args->hgrad_space,
                   "gradation rule: mixed (default: sizes grow with distance) or metric (Alauzet's metric space; "
-                  "the default with --function)")
+                  "the default with --function on planar meshes)")
       ->check(CLI::IsMember({"mixed", "metric"}));
   app->add_option("--interp", args->interp, "metric interpolation between input vertices: log (default) or size")
       ->check(CLI::IsMember({"log", "size"}));

@@ -71,11 +71,13 @@ FunctionHessianOptions function_hessian_options(const HessianCliArgs& a, int dim
   FunctionHessianOptions o;
   // Unless asked: recovered in 2D, exact on tetrahedra. Recovery from the vertex values of a 10³
   // Kuhn cube blurs the talk's layers f = tanh(10(sin 2πx cos 2πy + …)): the a priori loop at
-  // 44k tetrahedra reached L2 0.135 from recovered Hessians and 0.058 from exact ones (measured).
+  // 44k tetrahedra reached L2 0.135 from recovered Hessians and 0.058 from exact ones (measured,
+  // vertex Hessians and metric-space gradation 1.5 both ways).
   const std::string source = !a.hessian.empty() ? a.hessian : dim == 3 ? "exact" : "recovered";
   o.source = source == "exact" ? HessianSource::kExact : HessianSource::kRecovered;
   o.recovery = recovery_options(a);
   o.check_elements = !a.no_check;
+  o.envelope = dim == 3;  // only used by the exact source (see function_hessian.hpp)
   return o;
 }
 

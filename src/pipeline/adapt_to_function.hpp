@@ -52,6 +52,14 @@ struct CycleStats {
 /// errors still on the front). The solve loop keeps 1.3: at 1.8 its e_tot was no better on
 /// either benchmark.
 constexpr double kFunctionGradation = 1.5;
+/// On tetrahedra: 2.5 in the mixed space (sizes grow with distance). Why: a Hessian metric's halo
+/// graded in the metric space filled the volume between the talk's layers (f =
+/// tanh(10(sin 2πx cos 2πy + …))): 76% of the tetrahedra where |f| > 0.95, holding 12% of the
+/// error. Measured at 44k on it (L2, with the element envelope): metric space 1.5 0.061; mixed
+/// 1.3 0.051, 1.5 0.027, 2.5 0.019, none 0.017; a spherical layer at 20k 0.0142, 0.0114,
+/// 0.0097, 0.0087, 0.0086; a smooth f at 10k 0.0035, 0.0037, 0.0033, 0.0032, 0.0031; an
+/// oblique plane layer the same for all. 2.5 keeps most of the gain and a bound on size jumps.
+constexpr double kFunctionGradation3d = 2.5;
 
 struct FunctionAdaptOptions {
   /// The metric: target N or ε, norm p, value/gradient, iso, hmin/hmax/aspect, hgrad (here

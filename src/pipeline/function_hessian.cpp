@@ -111,6 +111,7 @@ FunctionHessian function_hessians_3d(const Mesh& mesh, const PlanarFunction& f, 
     Sym3 mean;
     for (int i = 0; i < 4; ++i) mean = mean + 0.25 * Sym3::load(&signed_h[6 * static_cast<std::size_t>(v[i])]);
     double observed = 0, predicted = 0, spread = 0;
+    Vec3 worst_at = p[0];  // the lattice point of the largest observed error
     for (std::size_t q = 0; q < bary.size(); q += 4) {
       const double* l = &bary[q];
       const Vec3 x = l[0] * p[0] + l[1] * p[1] + l[2] * p[2] + l[3] * p[3];
@@ -123,18 +124,50 @@ FunctionHessian function_hessians_3d(const Mesh& mesh, const PlanarFunction& f, 
         pred -= 0.5 * l[i] * quad_form(mean, dx);
         iso += 0.5 * l[i] * dot(dx, dx);
       }
-      observed = std::max(observed, std::fabs(fx - (l[0] * u[v[0]] + l[1] * u[v[1]] + l[2] * u[v[2]] + l[3] * u[v[3]])));
+      const double err = std::fabs(fx - (l[0] * u[v[0]] + l[1] * u[v[1]] + l[2] * u[v[2]] + l[3] * u[v[3]]));
+      if (err > observed) observed = err, worst_at = x;
       predicted = std::max(predicted, std::fabs(pred));
       spread = std::max(spread, iso);
     }
-    if (!(observed > o.flag_ratio * predicted) || !(observed > roundoff)) continue;
-    ++fh.n_flagged;
+    const bool flagged = observed > o.flag_ratio * predicted && observed > roundoff;
+    fh.n_flagged += flagged;
+    const bool exact_envelope = o.source == HessianSource::kExact && o.envelope;
+    if (!flagged && !exact_envelope) continue;
     Sym3 tk;
     if (o.source == HessianSource::kExact) {
       for (std::size_t q = 0; q < bary.size(); q += 4) {
         const double* l = &bary[q];
         const Vec3 x = l[0] * p[0] + l[1] * p[1] + l[2] * p[2] + l[3] * p[3];
         tk = psd_union(tk, abs_sym(exact->eval(x.v.data(), 3).hess3()));
+      }
+      // A layer thinner than the lattice spacing can leave every sample on its plateaus, where
+      // |H| is exponentially small (the talk's f crosses the cube's corners, where H = 0:
+      // tetrahedra 0.5 long there kept errors of 0.8, 90% of the L2 error without gradation).
+      // The layer is then across ∇f at the worst sample: a rank-one tensor c n nᵀ whose
+      // predicted error max ½ Σ λ_i c (n·(x_i − x))² is the observed one.
+      if (flagged) {
+        const Vec3 g = exact->eval(worst_at.v.data(), 3).grad3();
+        const double gn = norm(g);
+        const Vec3 n = gn > 0 ? (1.0 / gn) * g : Vec3{{1.0, 0.0, 0.0}};
+        double explained = 0, along = 0;
+        for (std::size_t q = 0; q < bary.size(); q += 4) {
+          const double* l = &bary[q];
+          const Vec3 x = l[0] * p[0] + l[1] * p[1] + l[2] * p[2] + l[3] * p[3];
+          double e_tk = 0, e_n = 0;
+          for (int i = 0; i < 4; ++i) {
+            const Vec3 dx = p[i] - x;
+            e_tk += 0.5 * l[i] * quad_form(tk, dx);
+            e_n += 0.5 * l[i] * dot(n, dx) * dot(n, dx);
+          }
+          explained = std::max(explained, e_tk);
+          along = std::max(along, e_n);
+        }
+        if (explained < 0.5 * observed && along > 0) {
+          Sym3 layer;
+          for (int a = 0; a < 3; ++a)
+            for (int b = a; b < 3; ++b) layer(a, b) = observed / along * n[a] * n[b];
+          tk = psd_union(tk, layer);
+        }
       }
     } else if (spread > 0) {
       tk = Sym3::identity(observed / spread);

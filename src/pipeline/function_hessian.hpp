@@ -25,6 +25,9 @@
 /// are kept where they already explain the error, and no threshold in units of f is needed (a
 /// tiny H_K changes nothing once the sizes are bounded by hmax).
 ///
+/// On tetrahedra (function_hessians_3d) the same check on the order-m lattice of the tetrahedron,
+/// and with the exact source the element envelope (FunctionHessianOptions::envelope).
+///
 /// The tensors returned are positive semi-definite "Hessians": |H| where nothing was flagged, so
 /// error_tensor() of them is |H| (value error) or H² (gradient error), as for a signed Hessian.
 #include <vector>
@@ -48,6 +51,14 @@ struct FunctionHessianOptions {
   bool check_elements = true;  ///< run the under-resolution check above
   int sample_order = 6;        ///< lattice order m of the check (≥ 2)
   double flag_ratio = 2.0;     ///< observed / predicted error that flags an element (> 1)
+  /// Tetrahedra with the exact source: every element (flagged or not) gives its vertices the
+  /// union of |H| over its lattice, the element's largest Hessian, which is what bounds its P1
+  /// error (a vertex value is one sample of it); flagged elements whose union still does not
+  /// explain the observed error add the rank-one tensor across ∇f (function_hessian.cpp). With
+  /// the mixed-space gradation of kFunctionGradation3d, the talk's f at 44k went from L2 0.058
+  /// (vertex Hessians, metric-space 1.5) to 0.019, a spherical layer at 20k from 0.0135 to
+  /// 0.0087, a smooth f within 4% (bench/RESULTS.md "function-3d").
+  bool envelope = false;
 };
 
 struct FunctionHessian {
