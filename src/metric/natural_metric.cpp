@@ -103,7 +103,8 @@ bool enforce_thin_parts(const Mesh& mesh, const BoundaryFacets<D>& bf, Index i,
   collect(i);
   for (Index j : patch) collect(j);
   const Vec<D> xi = Vec<D>::load(mesh.point(i));
-  const double wanted = opt.layers * opt.layers;
+  const double across = 1.25 * opt.layers;  // see the header: 1.25 N, so that N layers come out
+  const double wanted = across * across;
   bool changed = false;
   for (std::size_t p = 0; p < found.size(); ++p) {
     const Vec<D>& na = bf.normal[found[p]];

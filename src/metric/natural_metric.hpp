@@ -26,10 +26,16 @@
 /// vertex normal at a corner is an average that pairs with anything. Each such pair gives a
 /// thickness direction t = (n_a − n_b)/|n_a − n_b| and a thickness w = |(c_b − c_a)·t|, and the
 /// metric gets, pair after pair,
-///   M ← M + max(0, N²/w² − tᵀMt) t⊗t,
-/// so the metric length across the part, w·sqrt(tᵀMt), is at least N: N elements span the
-/// thickness. Why this and not "multiply the largest eigenvalue by N²": a part already meshed
-/// with k ≥ N layers is left alone (scaling would ask for k·N), the rule does not need t to be
+///   M ← M + max(0, (1.25 N)²/w² − tᵀMt) t⊗t,
+/// so the metric length across the part, w·sqrt(tᵀMt), is at least 1.25 N: N elements span the
+/// thickness. Why the margin: a tetrahedron with unit edges in the metric spans up to one edge
+/// across, and the engine's edges scatter in [0.71, 1.41]; with the length N exactly, a
+/// 1 × 1 × 0.05 slab (one layer of tetrahedra) at N = 4 came out with a median tetrahedron
+/// z-extent of 0.0131 (Gmsh start) and 0.0127 (Kuhn start) for the 0.0125 asked, N + ½ still
+/// 0.0127 from the Kuhn start; 1.25 N gives 0.0098 (5156 tetrahedra) and under w/N for N = 1,
+/// 2, 3, 6 and 0.03- and 0.1-thick slabs (tests/adapt/adapt_3d_test.cpp).
+/// Why this and not "multiply the largest eigenvalue by N²": a part already meshed
+/// with k ≥ 1.25 N layers is left alone (scaling would ask for k·N), the rule does not need t to be
 /// an eigenvector, and it never touches thick parts, where the largest eigenvalue is no
 /// thickness direction at all. The rank-one update keeps M SPD and leaves the length of every
 /// vector orthogonal to t unchanged. Every pair is applied (not only the thinnest): a vertex where a thin
@@ -43,7 +49,7 @@
 namespace aniso {
 
 struct NaturalMetricOptions {
-  double layers = 0;           ///< N: at least N elements across thin parts; 0 = no thin-part rule
+  double layers = 0;           ///< N: at least N elements across thin parts (metric length 1.25 N); 0 = none
   int thin_rings = 2;          ///< patch radius (rings) searched for opposite boundaries
   double opposite_cos = -0.5;  ///< two outward normals are opposite when n_a·n_b ≤ this
 };

@@ -2,6 +2,7 @@
 // boundary kept (on its faces, with its refs), interfaces, required entities, a curved face.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -11,6 +12,7 @@
 #include "mesh/check.hpp"
 #include "mesh/edges.hpp"
 #include "mesh/generate.hpp"
+#include "metric/natural_metric.hpp"
 
 namespace aniso {
 namespace {
@@ -61,6 +63,44 @@ void expect_on_cube_faces(const Mesh& m) {
 
 /// Share of edges with a metric length (endpoint metrics, as the engine measures) in the band.
 double in_band(const AdaptToMetricResult& r) { return r.after.in_band; }
+
+TEST(Adapt3D, NaturalMetricPutsNLayersThroughAThinSlab) {
+  // Coupez's thin-part rule end to end (issue 14): a slab meshed with one layer of tetrahedra
+  // through its thickness, its natural metric with N layers, one adaptation at the default
+  // gradation; then the median z-extent of the tetrahedra is at most w/N (N layers), the count
+  // stays far below an isotropic mesh at that size, and the faces are kept exactly.
+  for (const auto& [w, layers] : {std::pair{0.05, 4}, std::pair{0.03, 3}}) {
+    const double lo[3] = {0, 0, 0}, hi[3] = {1, 1, w};
+    const Mesh start = cube_grid(10, 10, 1, lo, hi);
+    NaturalMetricOptions no;
+    no.layers = layers;
+    AdaptToMetricOptions ao;
+    ao.check_each_phase = true;
+    ao.log.verbosity = 0;
+    AdaptToMetricResult r = adapt_to_metric<3>(start, natural_metric(start, no), "natural", ao);
+    EXPECT_TRUE(check_mesh(r.mesh).ok()) << check_mesh(r.mesh).summary();
+    std::vector<double> extent(r.mesh.n_tetrahedra());
+    for (Index t = 0; t < r.mesh.n_tetrahedra(); ++t) {
+      double zmin = 1e300, zmax = -1e300;
+      for (int k = 0; k < 4; ++k) {
+        const double z = r.mesh.point(r.mesh.tetrahedra[4 * t + k])[2];
+        zmin = std::min(zmin, z), zmax = std::max(zmax, z);
+      }
+      extent[t] = zmax - zmin;
+    }
+    std::nth_element(extent.begin(), extent.begin() + extent.size() / 2, extent.end());
+    EXPECT_LE(extent[extent.size() / 2], w / layers) << "w " << w;
+    // isotropic at w/N: 6 (N/w)^3 w / √2-ish tetrahedra, tens of thousands
+    EXPECT_LT(r.mesh.n_tetrahedra(), 0.2 * 12 / std::sqrt(2.0) * std::pow(layers / w, 3) * w) << "w " << w;
+    EXPECT_NEAR(volume(r.mesh), w, 1e-14);
+    for (Index f = 0; f < r.mesh.n_triangles(); ++f) {
+      const int ref = r.mesh.triangle_ref[f];
+      const int axis = (ref - 1) / 2;
+      const double side = (ref - 1) % 2 ? hi[axis] : 0.0;
+      for (int k = 0; k < 3; ++k) ASSERT_EQ(r.mesh.point(r.mesh.triangles[3 * f + k])[axis], side) << "ref " << ref;
+    }
+  }
+}
 
 TEST(Adapt3D, IsotropicCube) {
   const Mesh start = cube_grid(4, 4, 4);

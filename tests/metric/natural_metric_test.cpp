@@ -170,8 +170,8 @@ TEST(NaturalMetricLayers, StripsOneAndTwoElementsThickGetNLayers) {
     const double w = 0.1 * across;
     const Mesh m = square_grid(100, across, 0, 0, 10, w);  // square cells of side 0.1
     const std::vector<double> plain = natural_metric(m), thin = natural_metric(m, o);
-    // Away from the two ends, the thickness direction is exact and the length across is N.
-    for (double l : across_lengths_2d(m, thin, w, 0.5, 9.5)) EXPECT_NEAR(l, 4.0, 1e-9) << across;
+    // Away from the two ends, the thickness direction is exact and the length across is 1.25 N.
+    for (double l : across_lengths_2d(m, thin, w, 0.5, 9.5)) EXPECT_NEAR(l, 5.0, 1e-9) << across;
     for (double l : across_lengths_2d(m, plain, w, 0.5, 9.5)) EXPECT_LT(l, 3.0) << across;
     // The update is along t = (0, ±1): the x-x coefficient cannot change.
     for (Index v = 0; v < m.n_vertices(); ++v)
@@ -194,7 +194,7 @@ TEST(NaturalMetricLayers, TheTwoSidesOfASlotAreNoThinPart) {
   // The unit square (10 x 10 cells) with a slot one cell wide cut from the top down to y = 0.2:
   // the slot walls x = 0.4 and x = 0.5 face each other with no material between them, and the
   // patches (6 rings here) reach across the slot's bottom. Only the two cells thick part under
-  // the slot is thin; the arms, 4 and 5 cells thick, already have more than N = 3 layers.
+  // the slot is thin; the arms, 4 and 5 cells thick, already have more than 1.25 N layers (N = 2).
   const Mesh full = square_grid(10, 10);
   Mesh m;
   m.dim = 2;
@@ -212,7 +212,7 @@ TEST(NaturalMetricLayers, TheTwoSidesOfASlotAreNoThinPart) {
     m.add_triangle(c[0], c[1], c[2]);
   }
   NaturalMetricOptions o;
-  o.layers = 3;
+  o.layers = 2;
   o.thin_rings = 6;
   const std::vector<double> plain = natural_metric(m), thin = natural_metric(m, o);
   for (Index v = 0; v < m.n_vertices(); ++v) {
@@ -236,7 +236,7 @@ TEST(NaturalMetricLayers, ThinSlabIn3D) {
   for (Index v = 0; v < m.n_vertices(); ++v) {
     const double x = m.point(v)[0], y = m.point(v)[1];
     if (x < 0.15 || x > 0.85 || y < 0.15 || y > 0.85) continue;
-    EXPECT_NEAR(std::sqrt(quad_form(metric_at<3>(thin, v), Vec3{{0, 0, 0.1}})), 3.0, 1e-9);
+    EXPECT_NEAR(std::sqrt(quad_form(metric_at<3>(thin, v), Vec3{{0, 0, 0.1}})), 3.75, 1e-9);
     ++checked;
   }
   EXPECT_EQ(checked, 2 * 7 * 7);
