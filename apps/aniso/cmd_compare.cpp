@@ -18,6 +18,7 @@
 #include "expr/expr.hpp"
 #include "fem/norms.hpp"
 #include "io/mesh_io.hpp"
+#include "mesh/measure.hpp"
 #include "metric_options.hpp"
 
 namespace aniso::cli {
@@ -63,19 +64,6 @@ P1Field load_p1_field(const std::string& mesh_path, const std::string& sol_path,
   return f;
 }
 
-/// Σ |K| over the triangles of a planar mesh.
-double planar_area(const Mesh& m) {
-  double area = 0;
-  for (Index t = 0; t < m.n_triangles(); ++t) {
-    const Index* v = &m.triangles[3 * static_cast<size_t>(t)];
-    const double* a = &m.xyz[2 * static_cast<size_t>(v[0])];
-    const double* b = &m.xyz[2 * static_cast<size_t>(v[1])];
-    const double* c = &m.xyz[2 * static_cast<size_t>(v[2])];
-    area += 0.5 * std::fabs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
-  }
-  return area;
-}
-
 /// One of --exact and --reference, checked here so that the message is one line.
 void check_reference_choice(const CompareArgs& a) {
   if (a.exact.empty() == a.reference.empty())
@@ -97,14 +85,20 @@ ErrorNorms measure(const CompareArgs& a, const std::optional<Expression>& exact,
     if (volume) o.subdivisions = 1;  // the tetrahedral rule (125 points) has no subdivision
     return p1_error(uh.mesh, uh.u, *exact, o);
   }
-  if (volume) throw InputError(a.mesh, 0, "aniso compare --reference measures planar meshes (tetrahedra: --exact)");
   const P1Field ref = load_p1_field(a.reference[0], a.reference[1], log);
-  const double area = planar_area(uh.mesh), ref_area = planar_area(ref.mesh);
+  if ((ref.mesh.dim == 3) != volume)
+    throw InputError(a.reference[0], 0, std::string("the reference must be a ") +
+                                            (volume ? "tetrahedral mesh, as " : "planar triangle mesh, as ") + a.mesh + " is");
+  const double area = volume ? tetrahedra_volume(uh.mesh) : planar_area(uh.mesh);
+  const double ref_area = volume ? tetrahedra_volume(ref.mesh) : planar_area(ref.mesh);
   if (std::fabs(area - ref_area) > 1e-6 * ref_area)
-    log.warn("the domains differ: area " + std::to_string(area) + " against the reference's " + std::to_string(ref_area) +
+    log.warn(std::string("the domains differ: ") + (volume ? "volume " : "area ") + std::to_string(area) +
+             " against the reference's " + std::to_string(ref_area) +
              " (points outside the reference take its value at the closest point)");
   what = a.reference[0];
-  ErrorNorms e = p1_error_vs_p1(uh.mesh, uh.u, ref.mesh, ref.u, a.opt);
+  ErrorOptions o = a.opt;
+  if (volume) o.subdivisions = 1;  // as with --exact: the tetrahedral rule has no subdivision
+  ErrorNorms e = p1_error_vs_p1(uh.mesh, uh.u, ref.mesh, ref.u, o);
   // The H1 error is reported against exact solutions only: a P1 reference's gradient is piecewise
   // constant, its own error O(h_ref) (unbounded near a singularity like the jump of the
   // convection–diffusion benchmark's Dirichlet data, where u is not in H1).

@@ -9,6 +9,7 @@
 #include "fem/mesh_view.hpp"
 #include "fem/quadrature.hpp"
 #include "fem/transfer.hpp"
+#include "mesh/locate_3d.hpp"
 
 namespace aniso {
 namespace {
@@ -108,13 +109,43 @@ ErrorNorms p1_error(const Mesh& mesh, const std::vector<double>& uh, const Expre
                 : analytic_errors<3>(mesh, uh, true, options, reference);
 }
 
+namespace {
+
+/// The P1 reference on tetrahedra: each quadrature point located by the 3D walk.
+ErrorNorms p1_error_vs_p1_tets(const Mesh& mesh, const std::vector<double>& uh, const Mesh& reference_mesh,
+                               const std::vector<double>& reference, const ErrorOptions& options) {
+  const MeshView<3> m = fem_detail::checked_view<3>(mesh, kWho);
+  if (fem_detail::fem_dimension(reference_mesh, kWho) != 3)
+    throw InputError(std::string(kWho) + ": the reference of a tetrahedral mesh must be a tetrahedral mesh");
+  const std::vector<Index> tets = positively_oriented_tetrahedra(reference_mesh, kWho);
+  const TetLocator locator(reference_mesh.xyz, tets);
+  const QuadratureRule rule = error_rule(3, options);
+  Index hint = kNone;
+  return integrate_errors<3>(m, uh, rule, true, [&](const double* x, Index, double& value, double* grad) {
+    const TetLocation loc = locator.locate(x, hint);
+    hint = loc.tet;
+    const Index* t = &tets[4 * static_cast<size_t>(loc.tet)];
+    value = 0;
+    for (int i = 0; i < 4; ++i) value += loc.bary[i] * reference[t[i]];
+    P1Element<3> e;
+    grad[0] = grad[1] = grad[2] = 0;
+    if (make_p1_element<3>(reference_mesh.xyz.data(), t, e))
+      for (int i = 0; i < 4; ++i)
+        for (int a = 0; a < 3; ++a) grad[a] += reference[t[i]] * e.grad[i][a];
+  });
+}
+
+}  // namespace
+
 ErrorNorms p1_error_vs_p1(const Mesh& mesh, const std::vector<double>& uh, const Mesh& reference_mesh,
                           const std::vector<double>& reference, const ErrorOptions& options) {
-  if (fem_detail::fem_dimension(mesh, kWho) != 2)
-    throw InputError(std::string(kWho) + ": a P1 reference needs planar triangle meshes");
-  const MeshView<2> m = fem_detail::checked_view<2>(mesh, kWho);
+  const int d = fem_detail::fem_dimension(mesh, kWho);
   check_values(mesh, uh, "u_h");
   check_values(reference_mesh, reference, "the reference");
+  if (d == 3) return p1_error_vs_p1_tets(mesh, uh, reference_mesh, reference, options);
+  if (fem_detail::fem_dimension(reference_mesh, kWho) != 2)
+    throw InputError(std::string(kWho) + ": the reference of a planar mesh must be a planar triangle mesh");
+  const MeshView<2> m = fem_detail::checked_view<2>(mesh, kWho);
   const P1Interpolator interp(reference_mesh);
   const QuadratureRule rule = error_rule(2, options);
   Index hint = kNone;

@@ -9,7 +9,7 @@
 /// triangle, 125 per tetrahedron), optionally on the s² sub-triangles of its regular
 /// subdivision (triangles only). u_h is the P1 interpolant of the vertex values, exactly.
 ///
-/// Against a reference that is itself a P1 field on another planar mesh (a fine solution), each
+/// Against a reference that is itself a P1 field on another mesh (a fine solution), each
 /// quadrature point of the mesh of u_h is located in the reference mesh (walk from the previous
 /// point's triangle, transfer.hpp), u and ∇u are taken there (∇u is constant per reference
 /// triangle). The integrand is then only piecewise smooth inside a cell (the reference mesh's
@@ -51,9 +51,10 @@ ErrorNorms p1_error(const Mesh& mesh, const std::vector<double>& uh, const Expre
 ErrorNorms p1_error(const Mesh& mesh, const std::vector<double>& uh, const PointFunction& exact,
                     const PointGradient& gradient, const ErrorOptions& options = {});
 
-/// Errors of u_h on the planar `mesh` against the P1 field `reference` (one value per vertex) of
-/// the planar `reference_mesh`, integrated over the cells of `mesh` (see above). Points of
-/// `mesh` outside `reference_mesh` take the value at their closest point of it.
+/// Errors of u_h on `mesh` against the P1 field `reference` (one value per vertex) of
+/// `reference_mesh`, both planar triangle meshes or both tetrahedral (located by the 3D walk),
+/// integrated over the cells of `mesh` (see above). Points of `mesh` outside `reference_mesh`
+/// take the value at their closest point of it.
 ErrorNorms p1_error_vs_p1(const Mesh& mesh, const std::vector<double>& uh, const Mesh& reference_mesh,
                           const std::vector<double>& reference, const ErrorOptions& options = {});
 

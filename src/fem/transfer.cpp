@@ -133,6 +133,18 @@ std::vector<double> P1Interpolator::interpolate(const std::vector<double>& value
   return out;
 }
 
+std::vector<Index> positively_oriented_tetrahedra(const Mesh& mesh, const std::string& who) {
+  const fem_detail::MeshView<3> m = fem_detail::checked_view<3>(mesh, who);
+  std::vector<Index> tets(mesh.tetrahedra);
+  for (Index t = 0; t < m.n_cells; ++t) {
+    P1Element<3> e;
+    if (!make_p1_element<3>(m.xyz, m.cell(t), e))
+      throw InputError(who + ": tetrahedron " + std::to_string(t + 1) + " is degenerate");
+    if (e.signed_det < 0) std::swap(tets[4 * static_cast<size_t>(t) + 2], tets[4 * static_cast<size_t>(t) + 3]);
+  }
+  return tets;
+}
+
 namespace {
 
 /// The tetrahedral transfer: the same walk-in-Hilbert-order scheme with the 3D locator. The
@@ -141,16 +153,9 @@ namespace {
 std::vector<double> transfer_tets(const Mesh& from, const std::vector<double>& values, int ncomp, const Mesh& to,
                                   const TransferOptions& options, TransferStats* stats) {
   const char* who = "P1 transfer";
-  const fem_detail::MeshView<3> m = fem_detail::checked_view<3>(from, who);
   if (to.dim != 3 || to.xyz.size() != static_cast<size_t>(to.n_vertices()) * 3)
     throw InputError(std::string(who) + ": the target of a tetrahedral transfer must have 3 coordinates per vertex");
-  std::vector<Index> tets(from.tetrahedra);
-  for (Index t = 0; t < m.n_cells; ++t) {
-    P1Element<3> e;
-    if (!make_p1_element<3>(m.xyz, m.cell(t), e))
-      throw InputError(std::string(who) + ": tetrahedron " + std::to_string(t + 1) + " is degenerate");
-    if (e.signed_det < 0) std::swap(tets[4 * static_cast<size_t>(t) + 2], tets[4 * static_cast<size_t>(t) + 3]);
-  }
+  const std::vector<Index> tets = positively_oriented_tetrahedra(from, who);
   const TetLocator locator(from.xyz, tets);
   const size_t n = static_cast<size_t>(to.n_vertices());
   std::vector<Index> order;

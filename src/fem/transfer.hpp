@@ -11,6 +11,7 @@
 /// the locator's bucket fallback. Exact (to round-off) for fields linear over the source mesh's
 /// convex hull at every point inside it.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/types.hpp"
@@ -64,6 +65,11 @@ class P1Interpolator {
   const Mesh& mesh_;
   TriangleLocator locator_;
 };
+
+/// The tetrahedra of `mesh` (checked as the fem layer checks, InputError naming `who`), each
+/// listed with positive orientation (two vertices swapped where it was negative), as TetLocator
+/// needs them: a mesh read from a file may have either.
+std::vector<Index> positively_oriented_tetrahedra(const Mesh& mesh, const std::string& who);
 
 /// The P1 field `values` (from.n_vertices * ncomp, vertex-major: the ncomp values of vertex 0,
 /// then vertex 1, ...) of the mesh `from` at the vertices of `to` (to.n_vertices * ncomp, same

@@ -108,5 +108,32 @@ $PY -c "import json,sys; j=json.load(open(sys.argv[1])); sys.exit(0 if j['elemen
 "$ANISO" compare "$W/c2.mesh" "$W/lin3.sol" --exact 'x + 2*y + 3*z + x*y' --json >"$W/out" 2>"$W/err" || fail "compare on tetrahedra, quadratic"
 $PY -c "import json,sys; j=json.load(open(sys.argv[1])); sys.exit(0 if float(j['l2']) > 1e-3 else 1)" "$W/out" \
   && pass "tetrahedra: another u is not" || fail "tetrahedra: $(cat "$W/out")"
-bad "--exact" "--reference on tetrahedra" "$W/c2.mesh" "$W/lin3.sol" --reference "$W/c2.mesh" "$W/lin3.sol"
+# tetrahedra against a P1 reference on another tetrahedral mesh: a linear u is the same on any
+# mesh; x y z on the 3^3 cube against its interpolant on 18^3 is within 10% of the exact figure
+# (the reference's own error is (1/6)^2 smaller per point); a planar reference is refused
+"$ANISO" generate cube 3 -o "$W/c3.mesh" >/dev/null
+"$ANISO" generate cube 18 -o "$W/c18.mesh" >/dev/null
+for m in c3 c18; do
+  for f in lin xyz; do
+    $PY - "$W/$m.mesh" "$W/${m}_$f.sol" "$f" <<'PYEOF'
+import sys
+lines = open(sys.argv[1]).read().split("\n")
+i = lines.index("Vertices"); n = int(lines[i + 1])
+vals = []
+for k in range(n):
+    x, y, z = map(float, lines[i + 2 + k].split()[:3])
+    vals.append(x + 2 * y + 3 * z if sys.argv[3] == "lin" else x * y * z)
+open(sys.argv[2], "w").write("MeshVersionFormatted 2\nDimension 3\nSolAtVertices\n%d\n1 1\n%s\nEnd\n" % (n, "\n".join("%.17g" % v for v in vals)))
+PYEOF
+  done
+done
+"$ANISO" compare "$W/c3.mesh" "$W/c3_lin.sol" --reference "$W/c18.mesh" "$W/c18_lin.sol" --json >"$W/out" 2>"$W/err" || fail "tetrahedra --reference: $(head -c 200 "$W/err")"
+$PY -c "import json,sys; j=json.load(open(sys.argv[1])); sys.exit(0 if float(j['l2']) < 1e-12 else 1)" "$W/out" \
+  && pass "tetrahedra --reference: a linear u agrees on two meshes" || fail "tetrahedra --reference linear: $(cat "$W/out")"
+"$ANISO" compare "$W/c3.mesh" "$W/c3_xyz.sol" --reference "$W/c18.mesh" "$W/c18_xyz.sol" --json >"$W/ref" 2>"$W/err" || fail "tetrahedra --reference xyz"
+"$ANISO" compare "$W/c3.mesh" "$W/c3_xyz.sol" --exact 'x*y*z' --json >"$W/ex" 2>"$W/err" || fail "tetrahedra --exact xyz"
+$PY -c "import json,sys; r=json.load(open(sys.argv[1]))['e_tot']; e=json.load(open(sys.argv[2]))['e_tot']; print(r, e); sys.exit(0 if abs(r / e - 1) < 0.1 else 1)" "$W/ref" "$W/ex" \
+  && pass "tetrahedra --reference: x y z within 10% of the exact e_tot" || fail "tetrahedra --reference xyz: $(cat "$W/ref") vs $(cat "$W/ex")"
+bad "planar triangle mesh" "a planar reference for a planar mesh is asked" "$W/g10.mesh" "$W/x2.sol" --reference "$W/c3.mesh" "$W/c3_lin.sol"
+bad "tetrahedral mesh" "a planar reference for tetrahedra" "$W/c2.mesh" "$W/lin3.sol" --reference "$W/g10.mesh" "$W/x2.sol"
 finish
