@@ -13,6 +13,20 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(ANISO_WERROR "Treat warnings as errors" ON)
 option(ANISO_TESTS "Build the tests" ON)
 option(ANISO_BENCH "Build the Google Benchmark kernels" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer for the whole build (`make sanitize`, run by CI):
+# any UB report aborts the test that hit it rather than scrolling past in its output.
+option(ANISO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# libFuzzer harnesses (tests/fuzz, `make fuzz`): clang, every target instrumented for coverage
+# and with ASan + UBSan, the harnesses linking libFuzzer's main.
+option(ANISO_FUZZ "Build the libFuzzer harnesses of the readers (clang)" OFF)
+if(ANISO_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(ANISO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 if(ANISO_WERROR)
@@ -57,6 +71,9 @@ target_link_libraries(aniso PRIVATE aniso_pipeline aniso_adapt aniso_io CLI11::C
 if(ANISO_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(ANISO_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(ANISO_BENCH)
   find_package(benchmark QUIET)

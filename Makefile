@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all build deps test test-fast demo bench clean
+.PHONY: all build deps test test-fast sanitize fuzz demo bench clean
 
 all: build
 
@@ -24,6 +24,21 @@ test: deps build
 # Everything but the cases labelled slow.
 test-fast: deps build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS) -LE slow
+
+# The suite but its slow cases, built with AddressSanitizer + UndefinedBehaviorSanitizer in its own
+# folder (CI runs it after `make test`).
+sanitize: deps
+	cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANISO_SANITIZE=ON -DANISO_BENCH=OFF
+	cmake --build build-sanitize -j$(JOBS)
+	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j$(JOBS) -LE slow
+
+# The libFuzzer harnesses of the readers (clang), in build-fuzz/bin; run one with its seeds:
+#   build-fuzz/bin/fuzz_gmsh -max_total_time=600 tests/fuzz/corpus/msh
+fuzz:
+	@./scripts/install-deps.sh fuzz
+	CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANISO_FUZZ=ON -DANISO_TESTS=OFF \
+	  -DANISO_BENCH=OFF -DANISO_WERROR=OFF
+	cmake --build build-fuzz -j$(JOBS)
 
 demo: deps build
 	$(BUILD)/bin/aniso demo -o demo-out

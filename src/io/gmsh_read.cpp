@@ -299,6 +299,7 @@ void GmshReader::section_nodes2() {
 void GmshReader::store_element(int type, std::uint64_t tag, const std::uint64_t* node_tags,
                                int entity, int physical) {
   const int kind = kept_kind(type);
+  if (kind < 0) return;  // the callers skip the other types first; this keeps the index provably in range
   RawKind& k = kinds_[kind];
   const int nn = gmsh_nodes_per_element(type);
   for (int j = 0; j < nn; ++j) k.nodes.push_back(node_index(node_tags[j], kKindName[kind], tag));
