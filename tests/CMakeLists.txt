@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # One test executable per layer: tests/<layer>/*.cpp, mirroring src/<layer>.
 function(aniso_test_layer name)
-  cmake_parse_arguments(T "" "" "DEPS" ${ARGN})
+  cmake_parse_arguments(T "" "" "DEPS;LABELS" ${ARGN})
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   if(NOT srcs)
     return()
@@ -12,7 +12,7 @@ function(aniso_test_layer name)
   target_link_libraries(test_${name} PRIVATE ${T_DEPS} aniso_test_support GTest::gtest GTest::gtest_main)
   target_compile_definitions(test_${name} PRIVATE
     ANISO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ANISO_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
+  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${name};${T_LABELS}")
 endfunction()
 
 file(GLOB support_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
@@ -28,6 +28,7 @@ aniso_test_layer(io DEPS aniso_io)
 aniso_test_layer(model DEPS aniso_model)
 aniso_test_layer(adapt DEPS aniso_adapt aniso_io)
 aniso_test_layer(fem DEPS aniso_fem aniso_io)
+aniso_test_layer(stress DEPS aniso_adapt aniso_io LABELS slow)  # the randomized stress driver (issue 15)
 aniso_test_layer(pipeline DEPS aniso_pipeline)
 
 # Command-line and acceptance tests are shell scripts run against the built binary.

@@ -329,6 +329,9 @@ void GmshReader::section_elements4() {
         check_count(n, 8 * (nn + 1), nn + 1, "$Elements block");
         r_.seek(r_.pos() + n * 8 * (nn + 1));
       } else {
+        // one element per line, at least a tag and its newline: a count beyond the file's rest
+        // would otherwise spin skip_line at its end (a fuzzed file asked for 10^17 lines)
+        check_count(n, 8, 1, "$Elements block");
         r_.skip_line();  // one element per line: skip without knowing the node count
         for (std::uint64_t i = 0; i < n; ++i) r_.skip_line();
       }

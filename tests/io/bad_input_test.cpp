@@ -7,6 +7,7 @@
 
 #include "fixtures.hpp"
 #include "io/medit.hpp"
+#include "io/mesh_io.hpp"
 #include "io_test_util.hpp"
 
 namespace aniso {
@@ -283,6 +284,30 @@ TEST_F(BadMedit, InputIsNeverModified) {
   input_error_of([&] { read_medit_mesh(p); });
   EXPECT_EQ(read_text(p), before);
   EXPECT_EQ(std::filesystem::last_write_time(p), mtime);
+}
+
+}  // namespace
+}  // namespace aniso
+
+namespace aniso {
+namespace {
+
+// Every input the fuzzers (tests/fuzz, `make fuzz`) found a problem with, kept as a file in
+// tests/fuzz/regressions: read by extension, each must be refused with an InputError (or read),
+// promptly and without a sanitizer report. A timeout here shows as the test's own timeout.
+TEST(FuzzRegressions, EveryFoundInputIsRefusedCleanly) {
+  const std::filesystem::path dir = std::filesystem::path(ANISO_SOURCE_DIR) / "tests/fuzz/regressions";
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string path = entry.path().string();
+    ++files;
+    try {
+      (void)read_mesh(path);
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(entry.path().filename().string()), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_GT(files, 0);
 }
 
 }  // namespace

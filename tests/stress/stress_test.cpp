@@ -1,0 +1,248 @@
+// Randomized stress of metric-driven adaptation (issue 15): random smooth SPD fields in 2D and
+// 3D (directions rotating in space, sizes over three decades, anisotropy up to 10³ in 2D and 10²
+// in 3D, gradation on or off) on random starts (structured, jittered, or a mesh already adapted
+// to another random field), one adaptation each; after each: the mesh is valid (check_mesh), the
+// boundary kept (every boundary facet on its side of the box, the measure unchanged), every
+// coordinate finite, the count within a band of the metric's estimate — or, for ungraded fields
+// that have no unit mesh, the run saying so (run_case) — and no exception. A failure prints its seed; ANISO_STRESS_SEED=s replays case s alone and
+// ANISO_STRESS_CASES=n changes the number of cases (default 300).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <string>
+
+#include "adapt/adapt_to_metric.hpp"
+#include "metric/complexity.hpp"
+#include "core/error.hpp"
+#include "core/predicates.hpp"
+#include "mesh/check.hpp"
+#include "mesh/generate.hpp"
+
+namespace aniso {
+namespace {
+
+/// One smooth scalar s(x) in [0, 1]: ½ + ½ sin(k·x + φ), k up to 3π per axis.
+struct Wave {
+  double k[3], phase;
+  double operator()(const double* x, int d) const {
+    double a = phase;
+    for (int i = 0; i < d; ++i) a += k[i] * x[i];
+    return 0.5 + 0.5 * std::sin(a);
+  }
+};
+
+Wave random_wave(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> k(-3 * M_PI, 3 * M_PI), ph(0, 2 * M_PI);
+  return {{k(rng), k(rng), k(rng)}, ph(rng)};
+}
+
+/// A random smooth metric field: sizes h_i = hmax · 10^(−decades_i · s_i(x)), directions rotated
+/// by angles that vary smoothly in space.
+struct RandomField {
+  int dim = 2;
+  double decades[3] = {0, 0, 0};
+  Wave size[3], angle[3];
+  double angle_amplitude[3] = {0, 0, 0};
+
+  void sample(const double* x, double* out) const {
+    double h[3];
+    for (int i = 0; i < dim; ++i) h[i] = std::pow(10.0, -decades[i] * size[i](x, dim));
+    if (dim == 2) {
+      const double t = angle_amplitude[0] * angle[0](x, 2);
+      const double c = std::cos(t), s = std::sin(t), a = 1 / (h[0] * h[0]), b = 1 / (h[1] * h[1]);
+      out[0] = a * c * c + b * s * s;
+      out[1] = (a - b) * c * s;
+      out[2] = a * s * s + b * c * c;
+      return;
+    }
+    // R = Rz(γ) Ry(β) Rx(α); M = R diag(1/h²) Rᵀ, stored xx xy yy xz yz zz (Medit order)
+    const double al = angle_amplitude[0] * angle[0](x, 3), be = angle_amplitude[1] * angle[1](x, 3),
+                 ga = angle_amplitude[2] * angle[2](x, 3);
+    const double ca = std::cos(al), sa = std::sin(al), cb = std::cos(be), sb = std::sin(be), cg = std::cos(ga),
+                 sg = std::sin(ga);
+    const double r[3][3] = {{cg * cb, cg * sb * sa - sg * ca, cg * sb * ca + sg * sa},
+                            {sg * cb, sg * sb * sa + cg * ca, sg * sb * ca - cg * sa},
+                            {-sb, cb * sa, cb * ca}};
+    double m[3][3] = {};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k) m[i][j] += r[i][k] * r[j][k] / (h[k] * h[k]);
+    out[0] = m[0][0], out[1] = m[0][1], out[2] = m[1][1], out[3] = m[0][2], out[4] = m[1][2], out[5] = m[2][2];
+  }
+};
+
+RandomField random_field(std::mt19937_64& rng, int dim) {
+  RandomField f;
+  f.dim = dim;
+  // sizes over up to three decades, the axes' exponents apart by up to 3 (2D) or 2 (3D) decades
+  std::uniform_real_distribution<double> dec(0, 3.0), amp(0, 2 * M_PI);
+  for (int i = 0; i < dim; ++i) {
+    f.decades[i] = dec(rng) * (dim == 3 ? 2.0 / 3.0 : 1.0);
+    f.size[i] = random_wave(rng);
+    f.angle[i] = random_wave(rng);
+    f.angle_amplitude[i] = amp(rng);
+  }
+  return f;
+}
+
+std::vector<double> sample(const Mesh& m, const RandomField& f) {
+  const int s = m.dim == 2 ? 3 : 6;
+  std::vector<double> out(static_cast<size_t>(m.n_vertices()) * s);
+  for (Index v = 0; v < m.n_vertices(); ++v) f.sample(m.point(v), &out[static_cast<size_t>(v) * s]);
+  return out;
+}
+
+double measure(const Mesh& m) {
+  double total = 0;
+  if (m.dim == 2) {
+    for (Index t = 0; t < m.n_triangles(); ++t) {
+      const Index* p = &m.triangles[3 * static_cast<size_t>(t)];
+      total += orient2d(m.point(p[0]), m.point(p[1]), m.point(p[2])) / 2;
+    }
+  } else {
+    for (Index t = 0; t < m.n_tetrahedra(); ++t) {
+      const Index* p = &m.tetrahedra[4 * static_cast<size_t>(t)];
+      total += orient3d(m.point(p[0]), m.point(p[1]), m.point(p[2]), m.point(p[3])) / 6;
+    }
+  }
+  return total;
+}
+
+/// Moves interior vertices of a structured start by up to a fifth of the spacing.
+void jitter(Mesh& m, int n, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-0.2 / n, 0.2 / n);
+  for (Index v = 0; v < m.n_vertices(); ++v) {
+    double* x = m.point(v);
+    bool interior = true;
+    for (int a = 0; a < m.dim; ++a) interior = interior && x[a] > 0 && x[a] < 1;
+    if (interior)
+      for (int a = 0; a < m.dim; ++a) x[a] += u(rng);
+  }
+}
+
+/// Every boundary facet on the side of the unit square / cube its ref names (refs 1-4 of
+/// square_grid: bottom, right, top, left; 1-6 of cube_grid: x=0, x=1, y=0, y=1, z=0, z=1).
+std::string boundary_problem(const Mesh& m) {
+  if (m.dim == 2) {
+    static const int axis[5] = {0, 1, 0, 1, 0}, side[5] = {0, 0, 1, 1, 0};
+    for (Index e = 0; e < m.n_edges(); ++e) {
+      const int ref = m.edge_ref[e];
+      if (ref < 1 || ref > 4) return "edge " + std::to_string(e) + " has ref " + std::to_string(ref);
+      for (int k = 0; k < 2; ++k)
+        if (m.point(m.edges[2 * e + k])[axis[ref]] != side[ref])
+          return "edge " + std::to_string(e) + " (ref " + std::to_string(ref) + ") left its side";
+    }
+    return "";
+  }
+  for (Index f = 0; f < m.n_triangles(); ++f) {
+    const int ref = m.triangle_ref[f];
+    if (ref < 1 || ref > 6) return "triangle " + std::to_string(f) + " has ref " + std::to_string(ref);
+    const int a = (ref - 1) / 2;
+    const double side = (ref - 1) % 2;
+    for (int k = 0; k < 3; ++k)
+      if (m.point(m.triangles[3 * f + k])[a] != side)
+        return "triangle " + std::to_string(f) + " (ref " + std::to_string(ref) + ") left its side";
+  }
+  return "";
+}
+
+struct CaseResult {
+  std::string failure;  ///< empty: passed
+  double count_ratio = 0;
+  bool met = false;
+  bool out_of_band = false;  ///< ungraded, unmet and outside [0.3, 3] × the estimate (see run_case)
+};
+
+CaseResult run_case(std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const int dim = std::uniform_real_distribution<double>(0, 1)(rng) < 0.7 ? 2 : 3;
+  const int n = dim == 2 ? std::uniform_int_distribution<int>(3, 20)(rng) : std::uniform_int_distribution<int>(2, 5)(rng);
+  Mesh start = dim == 2 ? square_grid(n, n) : cube_grid(n, n, n);
+  const double kind = std::uniform_real_distribution<double>(0, 1)(rng);
+  const double target = dim == 2 ? std::uniform_real_distribution<double>(200, 2000)(rng)
+                                 : std::uniform_real_distribution<double>(300, 1500)(rng);
+  AdaptToMetricOptions o;
+  o.log.verbosity = 0;
+  o.hgrad = std::uniform_real_distribution<double>(0, 1)(rng) < 0.5 ? 1.3 : -1;
+  CaseResult res;
+  auto scaled = [&](const Mesh& m, const RandomField& f) {
+    std::vector<double> metric = sample(m, f);
+    scale_to_elements(metric, dim, metric_complexity(m, metric), target);
+    return metric;
+  };
+  try {
+    if (kind < 0.3) {
+      jitter(start, n, rng);
+    } else if (kind < 0.5) {  // a start already adapted to another field
+      const RandomField first = random_field(rng, dim);
+      start = adapt_to_metric(start, scaled(start, first), "first field", o).mesh;
+    }
+    const RandomField f = random_field(rng, dim);
+    const AdaptToMetricResult r = adapt_to_metric(start, scaled(start, f), "random field", o);
+    if (std::getenv("ANISO_STRESS_VERBOSE"))
+      std::printf("seed %llu: dim %d, start n %d kind %.2f, hgrad %g, decades %.2f %.2f %.2f, %d cells, expected %.0f, in band %.3f, q_min %.3f, unmet '%s'\n",
+                  static_cast<unsigned long long>(seed), dim, n, kind, o.hgrad, f.decades[0], f.decades[1], f.decades[2],
+                  static_cast<int>(dim == 2 ? r.mesh.n_triangles() : r.mesh.n_tetrahedra()), r.expected_elements,
+                  r.after.in_band, r.after.quality_min, r.unmet.c_str());
+    const MeshCheck check = check_mesh(r.mesh);
+    if (!check.ok()) return {"invalid mesh: " + check.summary()};
+    for (double x : r.mesh.xyz)
+      if (!std::isfinite(x)) return {"a non-finite coordinate"};
+    if (std::fabs(measure(r.mesh) - 1.0) > 1e-9) return {"measure " + std::to_string(measure(r.mesh))};
+    const std::string b = boundary_problem(r.mesh);
+    if (!b.empty()) return {b};
+    const Index cells = dim == 2 ? r.mesh.n_triangles() : r.mesh.n_tetrahedra();
+    res.count_ratio = cells / r.expected_elements;
+    res.met = r.unmet.empty();
+    // One pass from a start that may be much coarser or finer than the field, the metric known at
+    // the start's vertices only: a wide band, for a count that ran away or collapsed. A run that
+    // says it met its targets must be in it. Without gradation, a strongly anisotropic field whose
+    // directions turn within one long size has no unit mesh, and the engine splits until its
+    // pass budget ends (measured: 17 of 200 cases, all ungraded with aspect ratios over 50, up to
+    // 9.8x the estimate): such a run must say so (unmet), and stay below 20x (no runaway).
+    const bool in_band = res.count_ratio > 0.3 && res.count_ratio < 3.0;
+    res.out_of_band = !in_band;
+    if (!in_band && (res.met || o.hgrad > 0 || !(res.count_ratio < 20)))
+      return {"count " + std::to_string(cells) + " for " + std::to_string(r.expected_elements) + " expected (" +
+                  (res.met ? "reported as met" : r.unmet) + ", hgrad " + std::to_string(o.hgrad) + ")",
+              res.count_ratio};
+  } catch (const std::exception& e) {
+    return {std::string("exception: ") + e.what()};
+  }
+  return res;
+}
+
+TEST(Stress, RandomFieldsAndStarts) {
+  const char* one = std::getenv("ANISO_STRESS_SEED");
+  const char* count = std::getenv("ANISO_STRESS_CASES");
+  const std::uint64_t first = one ? std::strtoull(one, nullptr, 10) : 1;
+  // 300 by default keeps make test near its 10 minutes (about 90 s here); the 1000-case run is
+  // recorded in bench/RESULTS.md ("stress")
+  const int cases = one ? 1 : count ? std::atoi(count) : 300;
+  int failures = 0, met = 0, out_of_band = 0;
+  double ratio_min = 1e300, ratio_max = 0;
+  for (int c = 0; c < cases; ++c) {
+    const std::uint64_t seed = first + static_cast<std::uint64_t>(c);
+    const CaseResult r = run_case(seed);
+    if (!r.failure.empty()) {
+      ++failures;
+      ADD_FAILURE() << "seed " << seed << " (replay: ANISO_STRESS_SEED=" << seed << "): " << r.failure;
+      continue;
+    }
+    met += r.met;
+    out_of_band += r.out_of_band;
+    if (r.out_of_band) continue;
+    ratio_min = std::min(ratio_min, r.count_ratio);
+    ratio_max = std::max(ratio_max, r.count_ratio);
+  }
+  std::printf("[ stress   ] %d cases, %d failures, %d met every target; %d ungraded runs reported unmet with a count "
+              "outside [0.3, 3] x the estimate; the others' count / estimate in [%.3f, %.3f]\n",
+              cases, failures, met, out_of_band, ratio_min, ratio_max);
+  EXPECT_EQ(failures, 0);
+}
+
+}  // namespace
+}  // namespace aniso
