@@ -171,6 +171,11 @@ ProblemFile read_problem_file(const std::string& path) {
     const size_t at = std::min<size_t>(e.byte, s.size());
     const long line = 1 + static_cast<long>(std::count(s.begin(), s.begin() + static_cast<long>(at), '\n'));
     throw InputError(path, line, "not valid JSON");
+  } catch (const json::exception& e) {
+    // the parser's other refusal: a number beyond double (4e400, found by fuzzing), which
+    // nlohmann reports as out_of_range, without an offset
+    const std::string what = e.what();
+    throw InputError(path, 0, "not valid JSON: " + what.substr(what.find(']') + 2));
   }
   const Reader r(path);
   if (!j.is_object()) r.fail("(top)", "expected a JSON object");
