@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <cmath>
 #include <set>
 #include <sstream>
 
@@ -35,6 +37,15 @@ class Reader {
   double number(const json& j, const std::string& key) const {
     if (!j.is_number()) fail(key, "expected a number");
     return j.get<double>();
+  }
+  /// A number that must be an integer in [lo, hi]: checked before the conversion (a double
+  /// outside int's range converts to nothing defined; fuzzing found ref 1.3e62).
+  int integer(const json& j, const std::string& key, double lo, double hi) const {
+    const double v = number(j, key);
+    if (!(v >= lo && v <= hi) || v != std::floor(v))
+      fail(key, "expected an integer in [" + std::to_string(static_cast<long long>(lo)) + ", " +
+                    std::to_string(static_cast<long long>(hi)) + "]");
+    return static_cast<int>(v);
   }
   Coefficient coefficient(const json& j, const std::string& key) const {
     if (j.is_number()) return Coefficient(j.get<double>());
@@ -115,12 +126,12 @@ void read_boundary(const Reader& r, const json& j, Problem& p) {
     const std::string where = "boundary[" + std::to_string(k) + "]";
     if (!b.is_object() || !b.contains("ref")) r.fail(where, "expected {\"ref\": R, \"dirichlet\" or \"neumann\": value}");
     r.only_keys(b, where, {"ref", "dirichlet", "neumann"});
-    const double ref = r.number(b["ref"], where + ".ref");
+    const int ref = r.integer(b["ref"], where + ".ref", std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
     if (b.contains("dirichlet") == b.contains("neumann")) r.fail(where, "give exactly one of dirichlet and neumann");
     if (b.contains("dirichlet"))
-      p.bcs.push_back(BoundaryCondition::dirichlet(static_cast<int>(ref), r.coefficient(b["dirichlet"], where + ".dirichlet")));
+      p.bcs.push_back(BoundaryCondition::dirichlet(ref, r.coefficient(b["dirichlet"], where + ".dirichlet")));
     else
-      p.bcs.push_back(BoundaryCondition::neumann(static_cast<int>(ref), r.coefficient(b["neumann"], where + ".neumann")));
+      p.bcs.push_back(BoundaryCondition::neumann(ref, r.coefficient(b["neumann"], where + ".neumann")));
   }
 }
 
@@ -134,7 +145,7 @@ void read_loop(const Reader& r, const json& j, LoopSpec& s) {
     else r.fail("adapt.method", "expected \"metric\" or \"hde\"");
   }
   if (j.contains("target")) s.target = r.number(j["target"], "adapt.target");
-  if (j.contains("cycles")) s.cycles = static_cast<int>(r.number(j["cycles"], "adapt.cycles"));
+  if (j.contains("cycles")) s.cycles = r.integer(j["cycles"], "adapt.cycles", 0, 100);
   if (j.contains("norm")) s.norm = r.number(j["norm"], "adapt.norm");
   if (j.contains("hgrad")) s.hgrad = r.number(j["hgrad"], "adapt.hgrad");
   if (j.contains("hmin")) s.hmin = r.number(j["hmin"], "adapt.hmin");

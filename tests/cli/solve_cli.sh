@@ -79,6 +79,9 @@ bad bad_method "adapt.method" '{"mesh": {"square": 4}, "boundary": [{"ref": 1, "
 bad both_conditions "dirichlet" '{"mesh": {"square": 4}, "boundary": [{"ref": 1, "dirichlet": 0, "neumann": 1}]}'
 bad bad_target "adapt.target" '{"mesh": {"square": 4}, "boundary": [{"ref": 1, "dirichlet": 0}], "adapt": {"target": -3}}'
 bad number_overflow "number overflow" '{"mesh": {"square": 4}, "boundary": [], "adapt": {"target": 4e400}}'  # found by tests/fuzz
+bad huge_ref "boundary\[0\].ref" '{"mesh": {"square": 4}, "boundary": [{"ref": 1.3e62, "dirichlet": 0}]}'  # found by tests/fuzz (UB cast)
+bad huge_cycles "adapt.cycles" '{"mesh": {"square": 4}, "boundary": [{"ref": 1, "dirichlet": 0}], "adapt": {"cycles": 1e20}}'
+bad fractional_ref "boundary\[0\].ref" '{"mesh": {"square": 4}, "boundary": [{"ref": 1.5, "dirichlet": 0}]}'
 bad beta_2d_on_tets "bx, by, bz" '{"mesh": {"cube": 2}, "boundary": [{"ref": 1, "dirichlet": 0}], "equation": {"beta": [1, 1]}}'
 bad beta_3d_on_plane "bx, by]" '{"mesh": {"square": 2}, "boundary": [{"ref": 1, "dirichlet": 0}], "equation": {"beta": [1, 1, 1]}}'
 bad box_sizes "mesh.n" '{"mesh": {"box": [0, 0, 0, 1, 1, 1], "n": [2, 2]}, "boundary": []}'
