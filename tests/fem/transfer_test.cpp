@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "fem_test_util.hpp"
+#include "fixtures.hpp"
 #include "mesh/adjacency.hpp"
 #include "mesh/check.hpp"
 #include "mesh/generate.hpp"
@@ -243,28 +244,16 @@ TEST(Transfer, HilbertOrderIsAPermutationAndShortensTheTour) {
   EXPECT_LT(tour, 1.5 * std::sqrt(static_cast<double>(n)));
 }
 
-/// A Kuhn cube with its interior vertices jittered by up to a fifth of the spacing (the cells
-/// stay valid) and, when `flip`, every third tetrahedron listed with negative orientation.
-Mesh jittered_cube(int n, unsigned seed, bool flip) {
-  Mesh m = cube_grid(n, n, n);
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> jitter(-0.2 / n, 0.2 / n);
-  for (Index v = 0; v < m.n_vertices(); ++v) {
-    double* x = m.point(v);
-    bool interior = true;
-    for (int a = 0; a < 3; ++a) interior = interior && x[a] > 0 && x[a] < 1;
-    if (interior)
-      for (int a = 0; a < 3; ++a) x[a] += jitter(rng);
-  }
-  if (flip)
-    for (Index t = 0; t < m.n_tetrahedra(); t += 3) std::swap(m.tetrahedra[4 * t], m.tetrahedra[4 * t + 1]);
+/// testing::jiggled_cube with every third tetrahedron listed with negative orientation.
+Mesh half_flipped(Mesh m) {
+  for (Index t = 0; t < m.n_tetrahedra(); t += 3) std::swap(m.tetrahedra[4 * t], m.tetrahedra[4 * t + 1]);
   return m;
 }
 
 TEST(Transfer, TetrahedraLinearFieldsAreExactEitherOrientation) {
   // Why both orientations: the 3D locator walks positively oriented tetrahedra only, and a mesh
   // read from a file may list them either way.
-  const Mesh from = jittered_cube(5, 7, true), to = jittered_cube(7, 11, false);
+  const Mesh from = half_flipped(testing::jiggled_cube(5, 7)), to = testing::jiggled_cube(7, 11);
   std::vector<double> values(2 * static_cast<size_t>(from.n_vertices()));
   auto fa = [](const double* x) { return 0.3 + 2.0 * x[0] - 5.0 * x[1] + 4.0 * x[2]; };
   auto fb = [](const double* x) { return -1.0 + 1e3 * x[2] + 7.0 * x[1]; };
