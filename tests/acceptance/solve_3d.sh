@@ -6,10 +6,11 @@
 #     in the same run;
 #  2. the rate: from 12 500 to 50 000 tetrahedra e_tot falls at least as fast as the optimal
 #     N^(-4/3) (L2 squared of P1 in 3D);
-#  3. the HDE loop (R^7 lift of the recovered u) at 12 500: every cycle solved, e_tot 10x below
-#     the uniform 48 000-tet mesh's with at most half its count (the uniform error falls slower
-#     than N^(-4/3) here: the layers are unresolved, so no scaling to equal N is assumed).
-# (The run time, under a minute at 50k tets here, is recorded by bench/function_3d.sh.)
+#  3. the HDE loop (R^7 lift of the recovered u) at 12 500, 2 cycles (6 took 2 minutes): every
+#     cycle solved, e_tot 10x below the uniform 48 000-tet mesh's with at most half its count (the
+#     uniform error falls slower than N^(-4/3) here: the layers are unresolved, so no scaling to
+#     equal N is assumed).
+# (The run time, under a minute at 50k tets here, is recorded by bench/solve_3d.sh.)
 source "$(dirname "$0")/lib/common.sh"
 
 BL=$SRC/examples/boundary_layers_3d.json
@@ -27,7 +28,7 @@ done
 exact=$($PY -c "import json, sys; print(json.load(open(sys.argv[1]))['exact'])" "$BL")
 "$ANISO" compare "$W/m50000/solution.mesh" "$W/m50000/u.sol" --exact "$exact" --json -v -1 >"$W/cmp.json" \
   || fail "aniso compare on the 50k solution: exit $?"
-"$ANISO" solve "$BL" --method hde --target 12500 -o "$W/h" --json -v -1 >"$W/h.json" 2>"$W/h.err"
+"$ANISO" solve "$BL" --method hde --target 12500 --cycles 2 -o "$W/h" --json -v -1 >"$W/h.json" 2>"$W/h.err"
 rc=$?; [ $rc -le 1 ] || fail "HDE loop: exit $rc: $(head -c 300 "$W/h.err")"
 $PY - "$W" <<'PYEOF' || fails=$((fails + 1))
 import json, math, sys
