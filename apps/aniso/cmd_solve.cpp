@@ -23,9 +23,6 @@ struct SolveArgs {
   int verbose = 1;
 };
 
-/// Triangles of a planar mesh, tetrahedra of a volume mesh.
-Index cells_of(const Mesh& m) { return m.dim == 3 ? m.n_tetrahedra() : m.n_triangles(); }
-
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 nlohmann::json report_json(const ProblemFile& pf, const SolveLoopResult& r) {
@@ -34,7 +31,7 @@ nlohmann::json report_json(const ProblemFile& pf, const SolveLoopResult& r) {
   j["name"] = pf.name;
   j["method"] = pf.loop.method == AdaptMethod::kMetric ? "metric" : "hde";
   j["target"] = pf.loop.target;
-  j["elements"] = cells_of(r.mesh);
+  j["elements"] = r.mesh.n_cells();
   j["vertices"] = r.mesh.n_vertices();
   j["e_tot"] = number(r.e_tot);
   j["sigma_max"] = number(r.sigma_max);
@@ -80,7 +77,7 @@ int run_solve(const SolveArgs& a) {
   // (MMG's rule, which adapt, stats and render follow), and a solution is not a size
   write_medit_sol(batch.add((std::filesystem::path(a.outdir) / "u.sol").string()), r.mesh.dim, {u});
   write_vtu(batch.add(stem + ".vtu"), r.mesh, {{"u", 1, r.u}}, {});
-  if (cells_of(r.failed_mesh) > 0)  // for inspection: the mesh the solver could not use
+  if (r.failed_mesh.n_cells() > 0)  // for inspection: the mesh the solver could not use
     write_mesh(batch.add((std::filesystem::path(a.outdir) / "failed.mesh").string()), r.failed_mesh);
   {
     const std::string tmp = batch.add((std::filesystem::path(a.outdir) / "report.json").string());
@@ -96,15 +93,15 @@ int run_solve(const SolveArgs& a) {
     char err[48] = "no exact solution";  // e_tot is NaN then; "nan" reads as a failure
     if (std::isfinite(r.e_tot)) std::snprintf(err, sizeof err, "e_tot %.4g", r.e_tot);
     std::printf("final: %d elements, %s, sigma_max %.4g, %.2f s; wrote %s.mesh, .sol, .vtu and %s/report.json\n",
-                cells_of(r.mesh), err, r.sigma_max, r.seconds, stem.c_str(), a.outdir.c_str());
+                r.mesh.n_cells(), err, r.sigma_max, r.seconds, stem.c_str(), a.outdir.c_str());
   }
   if (!r.unmet.empty()) {
     std::fprintf(stderr, "aniso: targets not fully met: %s\n", r.unmet.c_str());
     return kUnmet;
   }
-  const double ratio = cells_of(r.mesh) / pf.loop.target;
+  const double ratio = r.mesh.n_cells() / pf.loop.target;
   if (pf.loop.cycles > 0 && (ratio < 0.85 || ratio > 1.15)) {
-    std::fprintf(stderr, "aniso: targets not fully met: %d elements for a target of %.0f\n", cells_of(r.mesh),
+    std::fprintf(stderr, "aniso: targets not fully met: %d elements for a target of %.0f\n", r.mesh.n_cells(),
                  pf.loop.target);
     return kUnmet;
   }

@@ -29,7 +29,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// Whether the loop runs on tetrahedra (else planar triangles): read_problem_file checked it.
 bool on_tets(const Mesh& mesh) { return mesh.dim == 3; }
 
-Index n_cells(const Mesh& mesh) { return on_tets(mesh) ? mesh.n_tetrahedra() : mesh.n_triangles(); }
 const Index* cell(const Mesh& mesh, Index c) {
   return on_tets(mesh) ? &mesh.tetrahedra[4 * static_cast<size_t>(c)] : &mesh.triangles[3 * static_cast<size_t>(c)];
 }
@@ -43,7 +42,7 @@ double l2_difference(const Mesh& mesh, const std::vector<double>& a, const std::
   const int k = on_tets(mesh) ? 4 : 3;
   const double denominator = k * (k + 1);
   double s = 0;
-  for (Index c = 0; c < n_cells(mesh); ++c) {
+  for (Index c = 0; c < mesh.n_cells(); ++c) {
     const Index* v = cell(mesh, c);
     double sum = 0, sq = 0;
     for (int i = 0; i < k; ++i) {
@@ -91,7 +90,7 @@ void clip_to_area_quantile(const Mesh& mesh, std::vector<double>& v, int k, doub
   std::vector<double> weight(n, 0.0);
   double total = 0;
   const int corners = on_tets(mesh) ? 4 : 3;
-  for (Index c = 0; c < n_cells(mesh); ++c) {
+  for (Index c = 0; c < mesh.n_cells(); ++c) {
     const Index* cv = cell(mesh, c);
     const double measure = cell_measure(mesh, c);
     for (int i = 0; i < corners; ++i) weight[cv[i]] += measure / corners;
@@ -179,7 +178,7 @@ SolveLoopResult solve_adapt_loop(const ProblemFile& pf, const std::function<void
     }
     res.u = sol.u;
     cy.solve_s = sw.seconds();
-    cy.elements = n_cells(mesh);
+    cy.elements = mesh.n_cells();
     cy.vertices = mesh.n_vertices();
     cy.requested = counts.request();
     cy.change = previous.empty() ? kNaN : l2_difference(mesh, sol.u, previous);
@@ -198,7 +197,7 @@ SolveLoopResult solve_adapt_loop(const ProblemFile& pf, const std::function<void
     sw.restart();
     previous = transfer_p1(mesh, sol.u, 1, next);
     cy.transfer_s = sw.seconds();
-    counts.observe(counts.request(), std::max<double>(1, n_cells(next)));
+    counts.observe(counts.request(), std::max<double>(1, next.n_cells()));
     if (on_cycle) on_cycle(cy);
     res.cycles.push_back(cy);
     last_good = std::move(mesh);
