@@ -181,7 +181,7 @@ std::vector<SymEigen<D>> error_tensors(const std::vector<double>& hessians, cons
     for (double x : h.m)
       if (!std::isfinite(x))
         throw InputError("Hessian metric: the Hessian at vertex " + std::to_string(v + 1) + " is not finite");
-    SymEigen<D> e = sym_eigen(error_tensor(h, o.quantity));
+    SymEigen<D> e = sym_eigen(abs_sym(h));
     for (double& l : e.values) l = std::max(l, 0.0);
     if (o.isotropic)
       for (double& l : e.values) l = e.values[D - 1];
@@ -208,7 +208,8 @@ double bounding_box_extent(const Mesh& mesh) {
 /// K = (C / ∫ det T^(q/(2q+d)))^(2/d), det T floored so that rank-deficient tensors count. Only
 /// a starting point for the search.
 template <int D>
-double initial_log_scale(const Mesh& mesh, const std::vector<SymEigen<D>>& t, double q, double target) {
+double initial_log_scale(const Mesh& mesh, const std::vector<SymEigen<D>>& t, double q,
+                         const std::vector<double>& log_shift, double target) {
   const std::vector<Index>& cells = D == 2 ? mesh.triangles : mesh.tetrahedra;
   std::vector<double> lumped(t.size(), 0.0);
   for (std::size_t c = 0; c + D < cells.size(); c += D + 1) {
@@ -233,9 +234,32 @@ double initial_log_scale(const Mesh& mesh, const std::vector<SymEigen<D>>& t, do
   for (std::size_t v = 0; v < t.size(); ++v) {
     double det = 1;
     for (double l : t[v].values) det *= std::max(l, 1e-6 * lmax);
-    integral += lumped[v] * std::pow(det, exponent);
+    integral += lumped[v] * std::pow(det, exponent) * (log_shift.empty() ? 1.0 : std::exp(0.5 * D * log_shift[v]));
   }
   return (2.0 / D) * std::log(target / integral);
+}
+
+/// q of the per-point problem: p for the value error, p/2 for the gradient (|∇e|^p = (|∇e|²)^(p/2)).
+double problem_exponent(const HessianMetricOptions& o) {
+  return o.quantity == ErrorQuantity::kValue ? o.norm : 0.5 * o.norm;
+}
+
+/// The gradient error's weight as a shift of ln K per vertex (empty for the value error): the
+/// problem min ∫ w (Σ λ_i/μ_i)^q with w = (tr|H|/d)^q is the value problem with ν/w for the
+/// multiplier ν, i.e. with K·w^(2/(2q+d)) for K; q = +inf gives K tr|H|/d.
+template <int D>
+std::vector<double> gradient_log_shift(const std::vector<SymEigen<D>>& t, const HessianMetricOptions& o) {
+  std::vector<double> shift;
+  if (o.quantity != ErrorQuantity::kGradient) return shift;
+  const double q = problem_exponent(o);
+  const double power = std::isinf(q) ? 1.0 : 2.0 * q / (2.0 * q + D);
+  shift.resize(t.size());
+  for (std::size_t v = 0; v < t.size(); ++v) {
+    double tr = 0;
+    for (double l : t[v].values) tr += l;
+    shift[v] = tr > 0 ? power * std::log(tr / D) : 0.0;
+  }
+  return shift;
 }
 
 /// Evaluates the metric field for one scale ln K: bounded optimum, aspect limit, gradation.
@@ -246,6 +270,8 @@ struct FieldBuilder {
   const HessianMetricOptions& opt;
   std::vector<Index> edges;
   double lo, hi;
+  double q = 2;                   ///< exponent of the per-point problem (p, or p/2 for the gradient)
+  std::vector<double> log_shift;  ///< per vertex, added to ln K (the gradient's weight); empty: none
 
   /// Fills `out`, returns its complexity.
   double build(double log_k, std::vector<double>& out) const {
@@ -253,7 +279,7 @@ struct FieldBuilder {
     out.resize(tensors.size() * S);
     for (std::size_t v = 0; v < tensors.size(); ++v) {
       SymEigen<D> e = tensors[v];
-      e.values = bounded_lp_eigenvalues<D>(e.values, log_k, opt.norm, lo, hi);
+      e.values = bounded_lp_eigenvalues<D>(e.values, log_k + (log_shift.empty() ? 0.0 : log_shift[v]), q, lo, hi);
       Sym<D> m = sym_from_eigen(e);
       if (std::isfinite(opt.clip.max_aspect)) m = limit_aspect_ratio(m, opt.clip.max_aspect);
       m.store(&out[v * S]);
@@ -318,7 +344,8 @@ HessianMetricResult field_impl(const Mesh& mesh, const std::vector<double>& hess
   HessianMetricResult res;
   const std::vector<SymEigen<D>> t = error_tensors<D>(hessians, o);
   res.hmax = std::isinf(o.clip.hmax) ? bounding_box_extent(mesh) : o.clip.hmax;
-  FieldBuilder<D> fb{mesh, t, o, {}, 1.0 / (res.hmax * res.hmax), o.clip.hmin > 0 ? 1.0 / (o.clip.hmin * o.clip.hmin) : HUGE_VAL};
+  FieldBuilder<D> fb{mesh, t, o, {}, 1.0 / (res.hmax * res.hmax), o.clip.hmin > 0 ? 1.0 / (o.clip.hmin * o.clip.hmin) : HUGE_VAL,
+                     problem_exponent(o), gradient_log_shift<D>(t, o)};
   if (o.hgrad > 0) fb.edges = unique_edges(mesh);
 
   double lmax = 0;
@@ -333,7 +360,7 @@ HessianMetricResult field_impl(const Mesh& mesh, const std::vector<double>& hess
     res.rounds = 1;
   } else {
     const double target = o.target_elements / unit_elements_per_complexity(D);
-    search_scale(fb, target, initial_log_scale(mesh, t, o.norm, target), res);
+    search_scale(fb, target, initial_log_scale(mesh, t, fb.q, fb.log_shift, target), res);
   }
   res.expected_elements = expected_element_count(D, res.complexity);
   if (o.target_elements > 0) {

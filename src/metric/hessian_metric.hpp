@@ -3,26 +3,30 @@
 /// Hessian H is known (exact, or recovered, recovery.hpp) at the vertices. Pure functions.
 ///
 /// Error model (the continuous mesh of Loseille–Alauzet). A mesh that is unit for M interpolates u
-/// with a local error density
-///   value error     e(x)   ≈ c · tr(M^(−1/2) |H| M^(−1/2))       (|H|: eigenvalues made positive)
-///   gradient error  e₁(x)² ≈ c₁ · tr(M^(−1/2) H²  M^(−1/2))       (D'Azevedo–Simpson: H², not |H|)
-/// Both are e = tr(M^(−1/2) T M^(−1/2)) for an *error tensor* T (|H| or H², error_tensor()), with
-/// the L^p norm of the value error ‖e‖_p^p = ∫ e^p and the L^p norm of the gradient error
-/// ‖e₁‖_p^p = ∫ (e₁²)^(p/2): the same problem with the exponent q = p (value) or q = p/2
-/// (gradient). The H1 semi-norm is the gradient error with p = 2, hence q = 1 on T = H².
-/// Why H² for the gradient: on an element with edge vectors a_k, ∇(u − Πu) ≈ H a (a linear
-/// function of the position), so |∇e|² ≈ Σ_k |H a_k|² = tr(H² A Aᵀ) = tr(H² M⁻¹) for a unit
-/// element (A Aᵀ ≈ M⁻¹): the gradient error wants sizes 1/|λ_i| (aspect λ₂/λ₁), the value error
-/// sizes 1/√|λ_i| (aspect √(λ₂/λ₁)).
-///
+/// with a local error density, in terms of the eigenvalues x_i = λ_i/μ_i of M^(−1/2)|H|M^(−1/2)
+/// (λ_i those of |H|, μ_i those of M, in a common frame):
+///   value error     e(x)   ≈ c  · Σ_i x_i
+///   gradient error  e₁(x)² ≈ c₁ · Σ_i λ_i x_i        (= tr(M^(−1/2) H² M^(−1/2)) where x_i are equal)
+/// The L^p norm of the value error is ∫ e^p, that of the gradient error ∫ (e₁²)^(p/2): both are
+/// min ∫ w (Σ_i x_i)^q with q = p and w = 1 (value), q = p/2 and w = (tr|H|/d)^q (gradient).
+/// The H1 semi-norm is the gradient error with p = 2, hence q = 1.
+/// Why |H| and not H² for the gradient (D'Azevedo–Simpson's form): on an element with edge vectors
+/// a_k, ∇(u − Πu) ≈ H a only where the element is isotropic in M^(−1/2)|H|M^(−1/2) (x_i equal).
+/// Otherwise the interpolant of the quadratic aliases: on the unit element of M, ½ξᵀH̃ξ sampled
+/// at three vertices 120° apart has a linear part of size |H̃ − tr(H̃)/d I| in ξ, which M^(1/2)
+/// stretches by the element's aspect ratio. A triangle h_t long and h_n thin along a curvature
+/// H_tt gets a gradient error H_tt h_t²/h_n across it, which tr(H² M⁻¹) = Σ λ_i² h_i² misses: the
+/// H² metric (aspect λ₂/λ₁) measured 0.82 in H1 on tanh(50(r − 0.25)) at N = 4000, worse than the
+/// L2 metric's mesh (0.60); the optimum keeps |H|'s shape, aspect √(λ₂/λ₁), like the value error,
+/// and only the density differs (Mirebeau's optimal shapes are the same for both; H1 0.60 there).
 /// Metrics (d the dimension, eigen-decomposition T = R diag(λ) Rᵀ, M = R diag(μ) Rᵀ):
 ///   - max norm, error ε:  M = c/ε |H| (value; c = 2/9 in 2D, 9/32 in 3D, the constants of the
-///     bound ‖u − Πu‖∞,K ≤ c max_edges eᵀ|H|e) or M = c₁/ε² H² (gradient; c₁ = 1/3 in 2D, 3/8 in
-///     3D: the squared circumradius of the unit regular simplex, exact for an isotropic H, where
-///     ∇(u − Πu) = λ(x − circumcentre)).
-///   - L^q optimal for a complexity C (Loseille–Alauzet):
-///       M = K det(T)^(−1/(2q+d)) T,    K = (C / ∫ det(T)^(q/(2q+d)))^(2/d),
-///     so that ∫ √det M = C; q → ∞ gives M = K T, the max-norm shape.
+///     bound ‖u − Πu‖∞,K ≤ c max_edges eᵀ|H|e) or M = c₁/(d ε²) tr|H| |H| (gradient; c₁ = 1/3 in
+///     2D, 3/8 in 3D: the squared circumradius of the unit regular simplex, exact for an isotropic
+///     H, where ∇(u − Πu) = λ(x − circumcentre)).
+///   - L^q optimal for a complexity C (Loseille–Alauzet), T = |H|:
+///       M = K w^(2/(2q+d)) det(T)^(−1/(2q+d)) T,    K set so that ∫ √det M = C;
+///     q → ∞ gives M = K w^(1/q) T, the max-norm shape.
 ///   - size bounds: with μ_i ∈ [1/hmax², 1/hmin²] the optimum is not the clipped formula where a
 ///     bound is active. The field functions solve the bounded problem per point exactly (the
 ///     Karush–Kuhn–Tucker conditions of min ∫ (Σ λ_i/μ_i)^q subject to ∫ √Πμ_i = C and the bounds,
@@ -37,7 +41,7 @@
 /// N = (12/√2) C in 3D. The complexity is integrated with metric_complexity (log-Euclidean P1
 /// interpolation of the vertex metrics), the same quadrature that measures the result.
 ///
-/// Pipeline of hessian_metric_field: T per vertex (|H| or H², isotropic on request) → per-point
+/// Pipeline of hessian_metric_field: T = |H| per vertex (isotropic on request) and the weight → per-point
 /// optimum for a scale K → maximal aspect ratio (clip.hpp) → gradation (gradation.hpp) →
 /// complexity; K is found by a safeguarded secant on ln C(ln K) (C grows with K: each step only
 /// raises eigenvalues) until C is within `complexity_tolerance` of the target, so the count still
@@ -65,18 +69,6 @@ Sym<D> abs_sym(const Sym<D>& h) {
   return sym_apply(h, [](double x) { return std::fabs(x); });
 }
 
-/// H² = H·H (u²/length⁴), computed from the eigenvalues so it is exactly symmetric and PSD.
-template <int D>
-Sym<D> square_sym(const Sym<D>& h) {
-  return sym_apply(h, [](double x) { return x * x; });
-}
-
-/// The error tensor of the model: |H| (value) or H² (gradient).
-template <int D>
-Sym<D> error_tensor(const Sym<D>& h, ErrorQuantity q) {
-  return q == ErrorQuantity::kValue ? abs_sym(h) : square_sym(h);
-}
-
 /// c of the max-norm value metric: 2/9 (dim 2), 9/32 (dim 3).
 double max_norm_constant(int dim);
 /// c₁ of the max-norm gradient metric: 1/3 (dim 2), 3/8 (dim 3).
@@ -88,10 +80,13 @@ Sym<D> max_norm_metric(const Sym<D>& h, double eps) {
   return (max_norm_constant(D) / eps) * abs_sym(h);
 }
 
-/// c₁/ε² H²: the max-norm metric for the gradient error ε > 0 (u/length). No bounds applied.
+/// c₁/(d ε²) tr|H| |H|: the max-norm metric for the gradient error ε > 0 (u/length). No bounds.
 template <int D>
 Sym<D> gradient_max_norm_metric(const Sym<D>& h, double eps) {
-  return (gradient_max_norm_constant(D) / (eps * eps)) * square_sym(h);
+  const Sym<D> a = abs_sym(h);
+  double tr = 0;
+  for (int k = 0; k < D; ++k) tr += a(k, k);
+  return (gradient_max_norm_constant(D) * tr / (D * eps * eps)) * a;
 }
 
 /// K det(T)^(−1/(2q+d)) T: the unbounded L^q formula at one point for a PSD error tensor T with

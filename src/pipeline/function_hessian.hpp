@@ -28,8 +28,8 @@
 /// On tetrahedra (function_hessians_3d) the same check on the order-m lattice of the tetrahedron,
 /// and with the exact source the element envelope (FunctionHessianOptions::envelope).
 ///
-/// The tensors returned are positive semi-definite "Hessians": |H| where nothing was flagged, so
-/// error_tensor() of them is |H| (value error) or H² (gradient error), as for a signed Hessian.
+/// The tensors returned are positive semi-definite "Hessians": |H| where nothing was flagged, which
+/// is all the Hessian metric takes of a signed Hessian (hessian_metric.hpp).
 #include <vector>
 
 #include "core/types.hpp"

@@ -53,21 +53,14 @@ HessianMetricOptions max_norm_options(double eps) {
   return o;
 }
 
-TEST(HessianMetric, AbsAndSquareKeepAxes) {
+TEST(HessianMetric, AbsKeepsAxes) {
   const Sym2 h{{1, 2, -3}};  // indefinite
   const SymEigen<2> e = sym_eigen(h);
   const SymEigen<2> a = sym_eigen(abs_sym(h));
-  const SymEigen<2> s = sym_eigen(square_sym(h));
   EXPECT_NEAR(a.values[0], std::min(std::fabs(e.values[0]), std::fabs(e.values[1])), 1e-12);
   EXPECT_NEAR(a.values[1], std::max(std::fabs(e.values[0]), std::fabs(e.values[1])), 1e-12);
-  EXPECT_NEAR(s.values[1], a.values[1] * a.values[1], 1e-11);
-  // H² equals the matrix product H·H.
-  const auto hh = testing::product<2>(h, h);
-  const Sym2 sq = square_sym(h);
-  EXPECT_NEAR(sq(0, 0), hh[0][0], 1e-12);
-  EXPECT_NEAR(sq(0, 1), hh[0][1], 1e-12);
-  EXPECT_NEAR(sq(1, 1), hh[1][1], 1e-12);
-  EXPECT_EQ(error_tensor(h, ErrorQuantity::kGradient).m, sq.m);
+  // The eigenvalues are −1 ± √8: the largest |λ| (3.83) is the smallest signed one.
+  EXPECT_NEAR(std::fabs(dot(a.vectors[1], e.vectors[0])), 1.0, 1e-12);
 }
 
 TEST(HessianMetric, Constants) {
@@ -261,8 +254,10 @@ TEST(HessianMetric, LargePTendsToMaxNormShape) {
   EXPECT_LT(previous, 0.01);
 }
 
-// The gradient metric comes from H²: its aspect ratio is λ₂/λ₁, the value metric's √(λ₂/λ₁).
-TEST(HessianMetric, GradientMetricIsMoreAnisotropic) {
+// The gradient metric keeps |H|'s shape (aspect √(λ₂/λ₁), as the value metric: the H² shape's
+// aspect λ₂/λ₁ aliases, see the header) and is scaled by tr|H|/d: c₁/(d ε²) tr|H| |H|, exact for
+// an isotropic H (c₁ the squared circumradius).
+TEST(HessianMetric, GradientMetricKeepsTheValueShape) {
   const Mesh m = square_grid(4, 4);
   const std::vector<double> h = constant_field<2>(m.n_vertices(), Sym2{{1.0, 0.0, 100.0}});
   HessianMetricOptions o = max_norm_options(1e-2);
@@ -270,8 +265,35 @@ TEST(HessianMetric, GradientMetricIsMoreAnisotropic) {
   o.quantity = ErrorQuantity::kGradient;
   const Sym2 grad = Sym2::load(&hessian_metric_field(m, h, o).metric[0]);
   EXPECT_NEAR(std::sqrt(value(1, 1) / value(0, 0)), 10.0, 1e-9);
-  EXPECT_NEAR(std::sqrt(grad(1, 1) / grad(0, 0)), 100.0, 1e-9);
-  EXPECT_NEAR(grad(1, 1), (1.0 / 3.0) / (1e-2 * 1e-2) * 1e4, 1e-6);
+  EXPECT_NEAR(std::sqrt(grad(1, 1) / grad(0, 0)), 10.0, 1e-9);
+  EXPECT_NEAR(grad(1, 1), (1.0 / 3.0) / (1e-2 * 1e-2) * (101.0 / 2.0) * 100.0, 1e-6);
+  const Sym2 iso = Sym2::load(&hessian_metric_field(m, constant_field<2>(m.n_vertices(), Sym2{{-7.0, 0.0, -7.0}}), o).metric[0]);
+  EXPECT_NEAR(iso(0, 0), (1.0 / 3.0) / (1e-2 * 1e-2) * 49.0, 1e-6);  // c₁ λ²/ε²
+  EXPECT_NEAR(iso(0, 0), iso(1, 1), 1e-9);
+}
+
+// L^q with a target: the gradient problem is the value one with the weight w = (tr|H|/d)^q,
+// q = p/2. Checked on the closed form of the free optimum, μ = K w^(2/(2q+d)) det(T)^(−1/(2q+d)) T,
+// at two vertices whose T differ by a factor s: μ(sT)/μ(T) = s^(1 − 2/(2q+d)) for the value,
+// times s^(2q/(2q+d)) for the gradient's weight.
+TEST(HessianMetric, GradientLpScalesWithTheWeight) {
+  const Mesh m = square_grid(8, 8);
+  std::vector<double> h = constant_field<2>(m.n_vertices(), Sym2{{4.0, 0.0, 1.0}});
+  const double s = 16.0;
+  for (int k = 0; k < 3; ++k) h[3 * 5 + k] *= s;  // vertex 5: s T
+  for (ErrorQuantity quantity : {ErrorQuantity::kValue, ErrorQuantity::kGradient}) {
+    HessianMetricOptions o;
+    o.quantity = quantity;
+    o.norm = 2;
+    o.target_elements = 2000;
+    o.hgrad = -1;
+    o.clip.hmax = 1e3;
+    const std::vector<double> mt = hessian_metric_field(m, h, o).metric;
+    const double q = quantity == ErrorQuantity::kValue ? 2.0 : 1.0;
+    const double expect = std::pow(s, 1.0 - 2.0 / (2 * q + 2) + (quantity == ErrorQuantity::kGradient ? 2 * q / (2 * q + 2) : 0.0));
+    EXPECT_NEAR(mt[3 * 5] / mt[0], expect, 1e-6 * expect) << (quantity == ErrorQuantity::kValue ? "value" : "gradient");
+    EXPECT_NEAR(mt[3 * 5 + 2] / mt[3 * 5], 0.25, 1e-9);  // the shape of T, aspect √(4/1)
+  }
 }
 
 TEST(HessianMetric, IsotropicUsesLargestEigenvalue) {
