@@ -4,11 +4,13 @@
 #    seeds of tests/fuzz/corpus: executions, CPU seconds, new inputs, findings (crash, leak,
 #    timeout, out-of-memory: an artifact written); needs `make fuzz` first;
 #  - the randomized stress driver (tests/stress) with 1000 cases.
-# Usage: bench/robustness.sh [SECONDS]
+# Usage: bench/robustness.sh [SECONDS] [PARALLEL]   (PARALLEL harnesses at a time: 1 or 2, default 2;
+#        1 gives each harness a whole core, so its CPU time is its wall time)
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
 SECONDS_EACH=${1:-600}
+PARALLEL=${2:-2}
 FUZZ=$root/build-fuzz/bin
 [ -x "$FUZZ/fuzz_gmsh" ] || { echo "bench/robustness.sh: run make fuzz first" >&2; exit 2; }
 W=$(mktemp -d); trap 'rm -rf "$W"' EXIT
@@ -19,14 +21,18 @@ one() {  # one HARNESS CORPUS
 }
 pairs=("fuzz_medit_ascii mesh" "fuzz_gmsh msh" "fuzz_medit_binary meshb" "fuzz_problem problem"
        "fuzz_sol sol" "fuzz_solb solb" "fuzz_stl stl" "fuzz_expression expression")
-for ((i = 0; i < ${#pairs[@]}; i += 2)); do
-  one ${pairs[i]} & one ${pairs[i + 1]} & wait
-done
+if [ "$PARALLEL" = 1 ]; then
+  for p in "${pairs[@]}"; do one $p; done
+else
+  for ((i = 0; i < ${#pairs[@]}; i += 2)); do
+    one ${pairs[i]} & one ${pairs[i + 1]} & wait
+  done
+fi
 out=$W/section.md
 {
   echo "## Robustness (issue 15): fuzzing and randomized stress"
   echo
-  echo "\`bench/robustness.sh\` on $(date +%F), 2 cores (AMD EPYC), two harnesses at a time: libFuzzer (clang 14, ASan +"
+  echo "\`bench/robustness.sh $SECONDS_EACH $PARALLEL\` on $(date +%F), 2 cores (AMD EPYC), $PARALLEL harness(es) at a time: libFuzzer (clang 14, ASan +"
   echo "UBSan, RelWithDebInfo) on each reader for ${SECONDS_EACH} s of wall time from tests/fuzz/corpus."
   echo
   echo "| harness | executions | CPU s | new inputs | findings |"
