@@ -52,6 +52,7 @@ struct Cavity {
   Index v = kNone, w = kNone;   ///< split: the edge; collapse, merge: v into w; move: v
   Index ridge_other = kNone;    ///< collapse, merge of a ridge vertex: its other ridge neighbour
   bool curved = false;          ///< collapse: the boundary around v is curved (w's direction changes)
+  double drift = 0;             ///< collapse on a curved boundary: the drift bound of the new facets
   Point point{};                ///< split: the new vertex; merge: where w goes; move: where v goes
   Index created = kNone;        ///< split: the new vertex, once committed
   int vertex_ref = 0;           ///< split: the new vertex's ref and tags
@@ -75,6 +76,7 @@ struct Cavity {
     quality = 0;
     v = w = ridge_other = created = kNone;
     curved = false;
+    drift = 0;
     vertex_ref = 0;
     vertex_tag = 0;
     deleted.clear();

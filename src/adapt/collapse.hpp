@@ -143,7 +143,7 @@ bool Engine<D, Model>::stays_within_hausd(CavityT& cav) const {
   // ref to the one opposite v (the same vertices but w for v).
   const Mesh& m = mesh_;
   const Position pv = m.point(cav.v), pw = m.point(cav.w);
-  double d = 1e300;
+  double d = 1e300, inherited = std::max(boundary_drift(cav.v), boundary_drift(cav.w));
   cav.curved = false;
   for (int k = 0; k < cav.ball.size(); ++k) {
     const Index c = cav.ball.cells[k];
@@ -155,12 +155,15 @@ bool Engine<D, Model>::stays_within_hausd(CavityT& cav) const {
       for (int j = 0; j < D; ++j) f[j] = m.point(m.facet_vertex(s, j));
       if (FacetGeometry<D, A>::contains(f, pw)) continue;  // w in the facet's own line or plane: nothing moves
       cav.curved = true;
-      for (int j = 0; j < D; ++j)
+      for (int j = 0; j < D; ++j) {
+        inherited = std::max(inherited, boundary_drift(m.facet_vertex(s, j)));
         if (m.facet_vertex(s, j) == cav.v) f[j] = pw;
+      }
       d = std::min(d, FacetGeometry<D, A>::distance(pv, f));
     }
   }
-  return !cav.curved || d <= opt_.boundary.hausd;
+  cav.drift = cav.curved ? d + inherited : 0.0;
+  return !cav.curved || cav.drift <= opt_.boundary.hausd;
 }
 
 template <int D, class Model>
@@ -288,7 +291,10 @@ void Engine<D, Model>::commit_collapse(CavityT& cav) {
     for (Index c : cav.ball2.cells)
       if (m.alive_cell(c)) m.touch(c);
   }
-  if (cav.curved) rules_.refresh(w);
+  if (cav.curved) {
+    raise_drift(w, cav.drift);
+    rules_.refresh(w);
+  }
 }
 
 }  // namespace aniso

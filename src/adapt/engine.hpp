@@ -60,9 +60,12 @@ struct EngineOptions {
   /// along the edge) and the model's (its two ends) disagree by a percent or two. In 3D at 1.02
   /// with the finishing rounds (AdaptOptions::finish_passes): the 3D protocol from 9³, 10³, 11³
   /// kept polar-1 at 94.62% in band on average (94.58% without the margin) and lifted
-  /// linear-3d's worst quality from 0.50 to 0.55 on average. Off (1) in 2D: there it lowered
-  /// linear-2d's worst quality (0.844 → 0.835 on average over starts 18² … 24²).
-  double optimize_band_margin = D == 2 ? 1.0 : 1.02;
+  /// linear-3d's worst quality from 0.50 to 0.55 on average. In 2D 1.02 lowered linear-2d's
+  /// worst quality (0.844 → 0.835 on average over starts 18² … 24²); 1.01 keeps it (0.843 on
+  /// average, 0.830 from 20²; in band 99.84–100%) and lifts the turning fields of
+  /// tests/acceptance/rotating_2d.sh, measured along their edges: the layers along a curved wall
+  /// 96.6–96.8% → 97.2–97.8% in band, the circles and spiral by 0.3–1.7 points.
+  double optimize_band_margin = D == 2 ? 1.01 : 1.02;
   BoundaryOptions boundary;
 };
 
@@ -113,13 +116,52 @@ class Engine {
   }
   /// Quality of cell c with its local vertex l at p instead.
   double quality_with(Index c, int l, const Point& p) const;
-  /// Whether cell c stays valid with its local vertex l at x.
+  /// Whether cell c stays valid with its local vertex l at x: positive, and clear of the bulge
+  /// of a curved boundary facet opposite l (bulge_room).
   bool valid_with(Index c, int l, const double* x) const {
     const double* now[D + 1];
     const double* moved[D + 1];
     for (int i = 0; i <= D; ++i) now[i] = moved[i] = mesh_.coords(mesh_.cell(c)[i]);
     moved[l] = x;
-    return Validity::valid(moved, now);
+    if (!Validity::valid(moved, now)) return false;
+    const double bulge = facet_bulge(c, l);
+    return !(bulge > 0) || room_from_facet(c, l, x) >= kBulgeRoom * bulge;
+  }
+  /// Room a vertex keeps from a curved boundary facet it faces, in units of the facet's bulge
+  /// (the distance from its chord to the reconstructed curve, where a split of it puts the new
+  /// vertex). Why: a vertex nearer the chord than the bulge lies between chord and curve, and
+  /// every split of that facet then inverts the cell: the facet stays as long as it is for good.
+  /// Seen on a boundary layer of 1e-4 along a circle of radius 0.2 (a Gmsh start): chords 0.017
+  /// long (bulge 1.9e-4, 4x their length in the metric) with their far vertex 7e-5 from them,
+  /// q_min 0.001, and the passes never settled. 1.5: the midpoint split needs 1 (the halves'
+  /// chords pass through the curve point), the margin leaves room for the halves' own splits.
+  static constexpr double kBulgeRoom = 1.5;
+  /// The bulge of cell c's facet opposite its local vertex l when that facet is on a curved
+  /// boundary, else 0. Triangles in the plane only: on a surface in space and on tetrahedra the
+  /// boundary is reconstructed per facet around the far vertex's side (boundary_surface), and
+  /// that rule is not written.
+  double facet_bulge(Index c, int l) const {
+    if constexpr (D == 2 && A == 2) {
+      const Index s = (D + 1) * c + l;
+      if (!mesh_.is_boundary_facet(s)) return 0.0;
+      const Index a = mesh_.facet_vertex(s, 0), b = mesh_.facet_vertex(s, 1);
+      bool straight = true;
+      const Position x = rules_.curve_point(a, b, 0.5, &straight);
+      if (straight) return 0.0;
+      return norm(x - 0.5 * (mesh_.point(a) + mesh_.point(b)));
+    } else {
+      (void)c, (void)l;
+      return 0.0;
+    }
+  }
+  /// Distance from x to the line of cell c's facet opposite l.
+  double room_from_facet(Index c, int l, const double* x) const {
+    const Index s = (D + 1) * c + l;
+    Position f[D];
+    for (int j = 0; j < D; ++j) f[j] = mesh_.point(mesh_.facet_vertex(s, j));
+    Position px;
+    for (int k = 0; k < A; ++k) px[k] = x[k];
+    return FacetGeometry<D, A>::distance(px, f);
   }
   bool on_boundary(Index v) const { return (mesh_.vtag[v] & kTagBoundary) != 0; }
 
@@ -174,8 +216,22 @@ class Engine {
   /// it replaces.
   bool quality_acceptable(CavityT& cav) const;
   /// v is within hausd of the boundary facets that replace its own (through w instead of v),
-  /// when they leave their line or plane: on a flat boundary the domain does not change.
+  /// when they leave their line or plane: on a flat boundary the domain does not change. The
+  /// distance counts the drift the facets around v already carry (boundary_drift), so that a
+  /// chain of collapses cannot walk the boundary further than hausd from the input's.
   bool stays_within_hausd(CavityT& cav) const;
+  /// An upper bound of how far the boundary facets at vertex v are from the input's boundary:
+  /// 0 on the input, raised by each collapse on a curved boundary to the distance it removed
+  /// plus the drift it inherited, passed to a split's new vertex from its edge's ends. Why: each
+  /// collapse checks only its own vertex against the new chord; a wall of radius 0.2 coarsened by
+  /// a large field (the randomized stress, hausd 0.01) ended with chords 0.017 from the circle.
+  /// Moves along the boundary (smoothing) stay on the reconstructed curve and add none.
+  double boundary_drift(Index v) const { return static_cast<size_t>(v) < drift_.size() ? drift_[v] : 0.0; }
+  void raise_drift(Index v, double d) {
+    if (!(d > boundary_drift(v))) return;
+    if (drift_.size() <= static_cast<size_t>(v)) drift_.resize(static_cast<size_t>(mesh_.vertex_capacity()) + 1024, 0.0f);
+    drift_[v] = static_cast<float>(d);
+  }
 
   /// The distinct vertices of the ball's cells other than `centre`, into `out` (cleared), each
   /// marked with the current generation in vmark (vmark_gen).
@@ -207,6 +263,19 @@ class Engine {
       now[bc.centre] = centre.v.data();
       moved[bc.centre] = x.v.data();
       if (!Validity::valid(moved, now)) return false;
+      // a move may not bring the vertex nearer a curved facet than kBulgeRoom bulges (nor
+      // nearer than it is, for a vertex already short of that room: it may only move away)
+      if (bc.bulge > 0) {
+        const double room = room_from_facet(bc.cell, bc.centre, x.v.data());
+        if (room < kBulgeRoom * bc.bulge && room < room_from_facet(bc.cell, bc.centre, centre.v.data())) return false;
+      }
+    }
+    // a boundary vertex sliding along its curve lengthens one of its chords, whose bulge grows as
+    // its length squared: it may not take it (with the drift it carries) beyond hausd. Seen in the
+    // randomized stress: a chord of 0.139 on the circle of radius 0.2, 0.0124 from it (hausd 0.01).
+    for (const BallChord& ch : ball_chords_) {
+      const double len = norm(x - ch.far);
+      if (len > ch.length && ch.bulge * (len / ch.length) * (len / ch.length) + ch.drift > opt_.boundary.hausd) return false;
     }
     return true;
   }
@@ -249,10 +318,21 @@ class Engine {
   struct BallCell {
     std::array<int, D + 1> pos;
     int centre;
+    double bulge;  ///< facet_bulge of the facet opposite the centre (0: none or straight)
+    Index cell;
   };
   std::vector<BallCell> ball_pos_;
+  /// A curved boundary chord at the centre of the ball index_ball indexed (planar triangles).
+  struct BallChord {
+    Position far;   ///< its other end
+    double length;  ///< its length now
+    double bulge;   ///< facet_bulge now
+    double drift;   ///< the larger boundary_drift of its ends
+  };
+  std::vector<BallChord> ball_chords_;
   mutable std::vector<double> ball_q_;  ///< per cell of ball_pos_: its quality at ball_quality_at's last point
   std::vector<std::uint32_t> vmark_;
+  std::vector<float> drift_;  ///< boundary_drift per vertex (missing: 0)
   std::uint32_t vmark_gen_ = 0;
 };
 

@@ -113,6 +113,23 @@ void Engine<D, Model>::index_ball(const Ball& ball) {
     bc.centre = ball.local[k];
     for (int i = 0; i <= D; ++i) bc.pos[i] = vpos_[p[i]];
     bc.pos[bc.centre] = 0;  // the centre's vpos_ is stale
+    bc.cell = ball.cells[k];
+    bc.bulge = facet_bulge(bc.cell, bc.centre);
+  }
+  // the curved boundary chords at the centre (2D: its two boundary edges), for the hausd rule
+  ball_chords_.clear();
+  if constexpr (D == 2 && A == 2) {
+    const Index v = ball.size() > 0 ? mesh_.cell(ball.cells[0])[ball.local[0]] : kNone;
+    for (int k = 0; k < ball.size(); ++k)
+      for (int i = 0; i <= D; ++i) {
+        const Index c = ball.cells[k];
+        if (i == ball.local[k] || !mesh_.is_boundary_facet((D + 1) * c + i)) continue;
+        const double bulge = facet_bulge(c, i);
+        if (!(bulge > 0)) continue;
+        const Index far = mesh_.cell(c)[3 - i - ball.local[k]];  // facet i holds the centre and far
+        const Position pf = mesh_.point(far);
+        ball_chords_.push_back({pf, norm(pf - mesh_.point(v)), bulge, std::max(boundary_drift(v), boundary_drift(far))});
+      }
   }
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "adapt/adapt_to_metric.hpp"
+#include "io/mesh_io.hpp"
 #include "mesh/check.hpp"
 #include "fixtures.hpp"
 #include "mesh/generate.hpp"
@@ -93,6 +94,42 @@ double max_edge_distance_to_circle(const Mesh& m) {
     }
   }
   return e;
+}
+
+TEST(CurvedBoundary, RemovalsAndSlidesTogetherKeepEveryChordWithinHausd) {
+  // The square minus a disc of radius 0.2 (a Gmsh mesh, tests/data/hole.msh), sizes 3 along and
+  // 0.1 across a direction turning with x: the wall is coarsened, its vertices slide along it.
+  // Each collapse checks only its own vertex against the new chord, and a slide lengthens one
+  // chord: together they took a wall chord 1.12 hausd from the circle, before the facets carried
+  // their drift (Engine::boundary_drift) and slides kept their chords' bulge within hausd.
+  const Mesh start = read_mesh(std::string(ANISO_SOURCE_DIR) + "/tests/data/hole.msh");
+  std::vector<double> metric;
+  for (Index v = 0; v < start.n_vertices(); ++v) {
+    const double t = 3.0 * start.point(v)[0], c = std::cos(t), s = std::sin(t);
+    const double a = 1 / (3.0 * 3.0), b = 1 / (0.1 * 0.1);
+    metric.insert(metric.end(), {a * c * c + b * s * s, (a - b) * c * s, a * s * s + b * c * c});
+  }
+  AdaptToMetricOptions opt;
+  opt.hausd = 0.005;
+  opt.hgrad = -1;
+  opt.check_each_phase = true;
+  opt.log.verbosity = 0;
+  const AdaptToMetricResult r = adapt_to_metric<2>(start, metric, "turning", opt);
+  EXPECT_TRUE(check_mesh(r.mesh).ok());
+  double worst = 0;
+  int wall_edges = 0;
+  for (Index k = 0; k < r.mesh.n_edges(); ++k) {
+    if (r.mesh.edge_ref[k] != 5) continue;
+    ++wall_edges;
+    const double* p = r.mesh.point(r.mesh.edges[2 * k]);
+    const double* q = r.mesh.point(r.mesh.edges[2 * k + 1]);
+    for (int i = 0; i <= 10; ++i) {
+      const double x = p[0] + 0.1 * i * (q[0] - p[0]) - 0.5, y = p[1] + 0.1 * i * (q[1] - p[1]) - 0.5;
+      worst = std::max(worst, std::fabs(std::hypot(x, y) - 0.2));
+    }
+  }
+  EXPECT_LT(wall_edges, 26) << wall_edges;  // coarsened from the start's 26
+  EXPECT_LT(worst, opt.hausd);  // measured: 0.59 hausd
 }
 
 TEST(CurvedBoundary, EveryBoundaryEdgeEndsWithinHausdOfTheCircle) {
