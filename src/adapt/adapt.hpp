@@ -26,6 +26,11 @@ template <int D, int A = D>
 struct AdaptOptions {
   EngineOptions<D> engine;
   int max_passes = D == 2 ? 60 : 40;  ///< refine passes before giving up
+  /// The refine passes also stop when the mesh holds more cells than this (0: no limit): a field
+  /// whose directions turn within one of its long sizes has no unit mesh, and the splits it asks
+  /// for grow the mesh pass after pass (seen in the randomized stress: 33x to 40x the metric's
+  /// estimate at anisotropy 10^4 after 60 passes). The polish still runs on what was made.
+  double max_cells = 0;
   /// Edges up to this length are split in round(L) pieces at once: repeated halving would leave
   /// lengths L/2^k, which for L = 5 means four pieces of 1.27 where five of 1.01 fit. Longer
   /// edges are halved first, so that no vertex collects the fan of a hundred splits of its
@@ -95,6 +100,7 @@ struct AdaptResult {
   OpCounts split, collapse, swap, smooth;
   int passes = 0;
   bool converged = false;  ///< no edge left to split or collapse that could be
+  bool hit_max_cells = false;  ///< the refine passes stopped at AdaptOptions::max_cells
   PhaseTimes times;
 };
 

@@ -99,9 +99,23 @@ void refuse_too_many(const Mesh& mesh, const std::vector<double>& metric, const 
   throw InputError(source, 0, buf);
 }
 
+/// How many times the metric's element count the refine passes may make before they stop
+/// (AdaptOptions::max_cells): realisable fields end at 1.1-1.4x, the ungraded fields of the
+/// randomized stress that have no unit mesh settled or stopped below 10x before that rule.
+constexpr double kRunawayFactor = 10.0;
+
 /// Empty when the operators settled with at least 95% of the edges in [0.71, 1.41]; else why not.
-std::string unmet_targets(bool converged, int passes, double in_band) {
-  if (!converged) return "the operators did not settle within " + std::to_string(passes) + " passes";
+std::string unmet_targets(const AdaptResult& engine, Index cells, double expected, double in_band) {
+  if (engine.hit_max_cells) {
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "the refinement stopped at %.0f times the metric's %.0f elements (%d after the polish): its "
+                  "principal directions turn within one of its long sizes, where no mesh has unit edges (a "
+                  "gradation, --hgrad, makes such a field realisable)",
+                  kRunawayFactor, expected, static_cast<int>(cells));
+    return buf;
+  }
+  if (!engine.converged) return "the operators did not settle within " + std::to_string(engine.passes) + " passes";
   if (in_band < 0.95) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "only %.1f%% of the edges have a metric length in [0.71, 1.41]", 100.0 * in_band);
@@ -259,6 +273,8 @@ AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric
   ao.engine.split_length = opt.split_length;
   ao.engine.collapse_length = 1.0 / opt.split_length;
   ao.engine.collapse_max_new_length = std::min(ao.engine.collapse_max_new_length, opt.split_length);
+  // a start much finer than the field keeps its own count as room (its collapses come first)
+  ao.max_cells = std::max({kRunawayFactor * expected, 2.0 * work.n_cells(), 1000.0});
   ao.insert = opt.insert;
   ao.swap = opt.swap;
   ao.move = opt.move;
@@ -288,7 +304,7 @@ AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric
     if (run.old_to_new[v] != kNone) model.point(v, work.point(v)).m.store(&res.metric[kN * static_cast<size_t>(run.old_to_new[v])]);
   if (opt.freeze_boundary) unfreeze_boundary(mesh, run.old_to_new, res.mesh);
   res.times.add("finish", sw.seconds());
-  res.unmet = unmet_targets(res.engine.converged, res.engine.passes, res.after.in_band);
+  res.unmet = unmet_targets(res.engine, res.mesh.n_cells(), res.expected_elements, res.after.in_band);
   return res;
 }
 

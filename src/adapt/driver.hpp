@@ -111,7 +111,9 @@ long split_round(Engine& eng, std::uint32_t& since, OpCounts& counts, Buf& buf, 
   double cut = 0;
   bool left_over = false;
   for (const EdgeCandidate& c : buf.cand) {
-    if (c.length < cut) {
+    // the cell limit (AdaptOptions::max_cells) holds within a round too: one round can triple
+    // a mesh (seen: 23k cells to 68k on a field with no unit mesh)
+    if (c.length < cut || (opt.max_cells > 0 && m.n_cells() > opt.max_cells)) {
       left_over = true;
       break;
     }
@@ -388,6 +390,10 @@ AdaptResult adapt(SimplexMesh<D, Model::kAmbient>& mesh, Model& model, const Ada
     }
     // Settled: nothing left to split or collapse, or only a handful of edges trading places
     // (a split and a collapse of the same few edges) for several passes in a row.
+    if (opt.max_cells > 0 && mesh.n_cells() > opt.max_cells) {
+      res.hit_max_cells = true;
+      break;
+    }
     quiet_passes = ns + nc <= opt.settle_fraction * mesh.n_cells() ? quiet_passes + 1 : 0;
     if ((ns == 0 && nc == 0) || quiet_passes >= opt.settle_passes) {
       res.converged = true;

@@ -7,6 +7,7 @@
 
 #include "adapt/adapt_to_metric.hpp"
 #include "analytic.hpp"
+#include "mesh/check.hpp"
 #include "mesh/generate.hpp"
 
 namespace aniso {
@@ -105,6 +106,36 @@ TEST(Acceptance2D, RotatedConstantFiveCycles) {
   std::printf("rotated-2d: %ld triangles (%.2f x target), %.2f%% in band, q_min %.3f at the acute tips "
               "(%ld triangles), %.3f elsewhere\n",
               r.elements, r.elements / r.complexity_target, 100 * r.in_band, q_tip, n_tip, q_other);
+}
+
+/// Sizes `across` along the radius about (0.5, 0.5) and `along` around it, at every vertex.
+std::vector<double> circles_metric(const Mesh& m, double across, double along) {
+  std::vector<double> out;
+  for (Index v = 0; v < m.n_vertices(); ++v) {
+    const double t = std::atan2(m.point(v)[1] - 0.5, m.point(v)[0] - 0.5), c = std::cos(t), s = std::sin(t);
+    const double a = 1 / (across * across), b = 1 / (along * along);
+    out.insert(out.end(), {a * c * c + b * s * s, (a - b) * c * s, a * s * s + b * c * c});
+  }
+  return out;
+}
+
+TEST(Acceptance2D, AFieldWithNoUnitMeshStopsAtTenTimesItsEstimateAndSaysSo) {
+  // Sizes 3e-3 across circles and 1 along them: a straight edge along a circle of radius R
+  // strays h²/(8R) from it, so the edges that fit the sizes across are about 0.1 long, ten times
+  // shorter than the field asks. Ungraded, the splits went on pass after pass (33-40x the
+  // estimate in the randomized stress); the refinement now stops at 10x and says why.
+  const Mesh start = square_grid(20, 20);
+  AdaptToMetricOptions opt = checked_options();
+  opt.check_each_phase = false;  // check_mesh at the end: this run is the slowest of the file
+  opt.hgrad = -1;
+  const AdaptToMetricResult r = adapt_to_metric<2>(start, circles_metric(start, 3e-3, 1.0), "circles", opt);
+  EXPECT_TRUE(check_mesh(r.mesh).ok());
+  EXPECT_NE(r.unmet.find("stopped at 10 times"), std::string::npos) << r.unmet;
+  // the limit holds inside a split round too (one round tripled such a mesh), and the polish
+  // after it removes a few cells (measured: 9.94x)
+  const double ratio = r.mesh.n_cells() / r.expected_elements;
+  EXPECT_GT(ratio, 9.0);
+  EXPECT_LT(ratio, 10.1);
 }
 
 }  // namespace
