@@ -1,11 +1,14 @@
 // Randomized stress of metric-driven adaptation (issue 15): random smooth SPD fields in 2D and
-// 3D (directions rotating in space, sizes over three decades, anisotropy up to 10³ in 2D and 10²
-// in 3D, gradation on or off) on random starts (structured, jittered, or a mesh already adapted
-// to another random field), one adaptation each; after each: the mesh is valid (check_mesh), the
-// boundary kept (every boundary facet on its side of the box, the measure unchanged), every
+// 3D (directions rotating in space, sizes over up to four decades in 2D and two in 3D, anisotropy
+// up to 10⁴ in 2D and 10² in 3D, gradation on or off) on random starts (structured, jittered, a
+// Gmsh mesh of a curved domain — tests/data/hole.msh, the square minus a disc — or a mesh already
+// adapted to another random field), one adaptation each; after each: the mesh is valid
+// (check_mesh), the boundary kept (every boundary facet on its side of the box or on the circle
+// within 1e-5, the measure unchanged, or on the curved domain between the disc's and the
+// start's), every
 // coordinate finite, the count within a band of the metric's estimate — or, for ungraded fields
 // that have no unit mesh, the run saying so (run_case) — and no exception. A failure prints its seed; ANISO_STRESS_SEED=s replays case s alone and
-// ANISO_STRESS_CASES=n changes the number of cases (default 300).
+// ANISO_STRESS_CASES=n changes the number of cases (default 200).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,6 +22,7 @@
 #include "core/error.hpp"
 #include "core/predicates.hpp"
 #include "mesh/check.hpp"
+#include "io/mesh_io.hpp"
 #include "mesh/generate.hpp"
 
 namespace aniso {
@@ -77,10 +81,11 @@ struct RandomField {
 RandomField random_field(std::mt19937_64& rng, int dim) {
   RandomField f;
   f.dim = dim;
-  // sizes over up to three decades, the axes' exponents apart by up to 3 (2D) or 2 (3D) decades
-  std::uniform_real_distribution<double> dec(0, 3.0), amp(0, 2 * M_PI);
+  // sizes over up to four (2D) or two (3D) decades, so the axes' exponents are apart by up to
+  // 4 decades (anisotropy 10⁴) in 2D and 2 in 3D
+  std::uniform_real_distribution<double> dec(0, 4.0), amp(0, 2 * M_PI);
   for (int i = 0; i < dim; ++i) {
-    f.decades[i] = dec(rng) * (dim == 3 ? 2.0 / 3.0 : 1.0);
+    f.decades[i] = dec(rng) * (dim == 3 ? 0.5 : 1.0);
     f.size[i] = random_wave(rng);
     f.angle[i] = random_wave(rng);
     f.angle_amplitude[i] = amp(rng);
@@ -123,6 +128,42 @@ void jitter(Mesh& m, int n, std::mt19937_64& rng) {
   }
 }
 
+/// The curved start: tests/data/hole.msh (made by `gmsh -2 hole.geo -format msh22`), the unit
+/// square minus the disc of radius 0.2 at (0.5, 0.5); ref 1 on the square's sides, 5 on the circle.
+constexpr double kHoleRadius = 0.2;
+Mesh hole_start() { return read_mesh(std::string(ANISO_SOURCE_DIR) + "/tests/data/hole.msh"); }
+
+/// The hole's boundary: ref 1 edges along one side of the square, ref 5 edges on the circle —
+/// their ends and midpoints within `hausd` of it, the distance a curved boundary may move
+/// (BoundaryOptions::hausd: the engine knows the circle only as the start's polygon, and a wall
+/// coarsened by a large field and refined again follows that polygon's reconstruction). The
+/// largest distance goes to *deviation.
+std::string hole_boundary_problem(const Mesh& m, double hausd, double* deviation) {
+  auto off = [](const double* x) { return std::fabs(std::hypot(x[0] - 0.5, x[1] - 0.5) - kHoleRadius); };
+  for (Index e = 0; e < m.n_edges(); ++e) {
+    const int ref = m.edge_ref[e];
+    const double* a = m.point(m.edges[2 * e]);
+    const double* b = m.point(m.edges[2 * e + 1]);
+    if (ref == 1) {
+      bool same_side = false;
+      for (int k = 0; k < 2; ++k)
+        for (double side : {0.0, 1.0}) same_side = same_side || (a[k] == side && b[k] == side);
+      if (!same_side) return "edge " + std::to_string(e) + " (ref 1) left the square's sides";
+    } else if (ref == 5) {
+      const double mid[2] = {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])};
+      const double worst = std::max({off(a), off(b), off(mid)});
+      *deviation = std::max(*deviation, worst);
+      if (worst > hausd)
+        return "edge " + std::to_string(e) + " (ref 5) is " + std::to_string(worst) + " off the circle (its ends " +
+               std::to_string(off(a)) + ", " + std::to_string(off(b)) + ", length " +
+               std::to_string(std::hypot(b[0] - a[0], b[1] - a[1])) + ")";
+    } else {
+      return "edge " + std::to_string(e) + " has ref " + std::to_string(ref);
+    }
+  }
+  return "";
+}
+
 /// Every boundary facet on the side of the unit square / cube its ref names (refs 1-4 of
 /// square_grid: bottom, right, top, left; 1-6 of cube_grid: x=0, x=1, y=0, y=1, z=0, z=1).
 std::string boundary_problem(const Mesh& m) {
@@ -154,6 +195,8 @@ struct CaseResult {
   double count_ratio = 0;
   bool met = false;
   bool out_of_band = false;  ///< ungraded, unmet and outside [0.3, 3] × the estimate (see run_case)
+  bool hole = false;           ///< from the curved Gmsh start
+  double wall_deviation = 0;   ///< its wall's largest distance from the circle
 };
 
 CaseResult run_case(std::uint64_t seed) {
@@ -162,12 +205,15 @@ CaseResult run_case(std::uint64_t seed) {
   const int n = dim == 2 ? std::uniform_int_distribution<int>(3, 20)(rng) : std::uniform_int_distribution<int>(2, 5)(rng);
   Mesh start = dim == 2 ? square_grid(n, n) : cube_grid(n, n, n);
   const double kind = std::uniform_real_distribution<double>(0, 1)(rng);
+  const bool hole = dim == 2 && kind >= 0.5 && kind < 0.65;  // the curved Gmsh start
+  if (hole) start = hole_start();
   const double target = dim == 2 ? std::uniform_real_distribution<double>(200, 2000)(rng)
                                  : std::uniform_real_distribution<double>(300, 1500)(rng);
   AdaptToMetricOptions o;
   o.log.verbosity = 0;
   o.hgrad = std::uniform_real_distribution<double>(0, 1)(rng) < 0.5 ? 1.3 : -1;
   CaseResult res;
+  res.hole = hole;
   auto scaled = [&](const Mesh& m, const RandomField& f) {
     std::vector<double> metric = sample(m, f);
     scale_to_elements(metric, dim, metric_complexity(m, metric), target);
@@ -183,16 +229,19 @@ CaseResult run_case(std::uint64_t seed) {
     const RandomField f = random_field(rng, dim);
     const AdaptToMetricResult r = adapt_to_metric(start, scaled(start, f), "random field", o);
     if (std::getenv("ANISO_STRESS_VERBOSE"))
-      std::printf("seed %llu: dim %d, start n %d kind %.2f, hgrad %g, decades %.2f %.2f %.2f, %d cells, expected %.0f, in band %.3f, q_min %.3f, unmet '%s'\n",
-                  static_cast<unsigned long long>(seed), dim, n, kind, o.hgrad, f.decades[0], f.decades[1], f.decades[2],
+      std::printf("seed %llu: dim %d, start %s n %d kind %.2f, hgrad %g, decades %.2f %.2f %.2f, %d cells, expected %.0f, in band %.3f, q_min %.3f, unmet '%s'\n",
+                  static_cast<unsigned long long>(seed), dim, hole ? "hole" : "grid", n, kind, o.hgrad, f.decades[0], f.decades[1], f.decades[2],
                   static_cast<int>(dim == 2 ? r.mesh.n_triangles() : r.mesh.n_tetrahedra()), r.expected_elements,
                   r.after.in_band, r.after.quality_min, r.unmet.c_str());
     const MeshCheck check = check_mesh(r.mesh);
     if (!check.ok()) return {"invalid mesh: " + check.summary()};
     for (double x : r.mesh.xyz)
       if (!std::isfinite(x)) return {"a non-finite coordinate"};
-    if (std::fabs(measure(r.mesh) - 1.0) > 1e-9) return {"measure " + std::to_string(measure(r.mesh))};
-    const std::string b = boundary_problem(r.mesh);
+    // the curved domain's measure: within the band the wall may move in (hausd) of the exact one
+    const double area = measure(r.mesh), exact = 1 - M_PI * kHoleRadius * kHoleRadius;
+    if (hole ? !(std::fabs(area - exact) <= 2 * M_PI * kHoleRadius * o.hausd) : std::fabs(area - 1.0) > 1e-9)
+      return {"measure " + std::to_string(area)};
+    const std::string b = hole ? hole_boundary_problem(r.mesh, o.hausd, &res.wall_deviation) : boundary_problem(r.mesh);
     if (!b.empty()) return {b};
     const Index cells = dim == 2 ? r.mesh.n_triangles() : r.mesh.n_tetrahedra();
     res.count_ratio = cells / r.expected_elements;
@@ -201,8 +250,10 @@ CaseResult run_case(std::uint64_t seed) {
     // the start's vertices only: a wide band, for a count that ran away or collapsed. A run that
     // says it met its targets must be in it. Without gradation, a strongly anisotropic field whose
     // directions turn within one long size has no unit mesh, and the engine splits until its
-    // pass budget ends (measured: 17 of 200 cases, all ungraded with aspect ratios over 50, up to
-    // 9.8x the estimate): such a run must say so (unmet), and stay below 20x (no runaway).
+    // pass budget ends (at anisotropy up to 10³, 17 of 200 cases, all ungraded with aspect ratios
+    // over 50, up to 9.8x the estimate; at 10⁴ up to 40x), or, since, until it holds 10 times the
+    // estimate (adapt_to_metric's kRunawayFactor; the last pass may overshoot): such a run must
+    // say so (unmet), and stay below 20x (no runaway).
     const bool in_band = res.count_ratio > 0.3 && res.count_ratio < 3.0;
     res.out_of_band = !in_band;
     if (!in_band && (res.met || o.hgrad > 0 || !(res.count_ratio < 20)))
@@ -219,11 +270,12 @@ TEST(Stress, RandomFieldsAndStarts) {
   const char* one = std::getenv("ANISO_STRESS_SEED");
   const char* count = std::getenv("ANISO_STRESS_CASES");
   const std::uint64_t first = one ? std::strtoull(one, nullptr, 10) : 1;
-  // 300 by default keeps make test near its 10 minutes (about 90 s here); the 1000-case run is
-  // recorded in bench/RESULTS.md ("stress")
-  const int cases = one ? 1 : count ? std::atoi(count) : 300;
-  int failures = 0, met = 0, out_of_band = 0;
-  double ratio_min = 1e300, ratio_max = 0;
+  // 200 by default keeps make test near its 10 minutes (about 150 s here; 300 took 225 s once
+  // anisotropy 10⁴ and the curved start were in); the 1000-case run is recorded in
+  // bench/RESULTS.md ("robustness")
+  const int cases = one ? 1 : count ? std::atoi(count) : 200;
+  int failures = 0, met = 0, out_of_band = 0, holes = 0;
+  double ratio_min = 1e300, ratio_max = 0, wall = 0;
   for (int c = 0; c < cases; ++c) {
     const std::uint64_t seed = first + static_cast<std::uint64_t>(c);
     const CaseResult r = run_case(seed);
@@ -234,13 +286,18 @@ TEST(Stress, RandomFieldsAndStarts) {
     }
     met += r.met;
     out_of_band += r.out_of_band;
+    holes += r.hole;
+    wall = std::max(wall, r.wall_deviation);
     if (r.out_of_band) continue;
     ratio_min = std::min(ratio_min, r.count_ratio);
     ratio_max = std::max(ratio_max, r.count_ratio);
   }
+  char ratios[80] = "none";
+  if (ratio_max > 0) std::snprintf(ratios, sizeof ratios, "[%.3f, %.3f]", ratio_min, ratio_max);
   std::printf("[ stress   ] %d cases, %d failures, %d met every target; %d ungraded runs reported unmet with a count "
-              "outside [0.3, 3] x the estimate; the others' count / estimate in [%.3f, %.3f]\n",
-              cases, failures, met, out_of_band, ratio_min, ratio_max);
+              "outside [0.3, 3] x the estimate; the others' count / estimate in %s; %d from the curved Gmsh start, "
+              "their wall within %.1e of the circle\n",
+              cases, failures, met, out_of_band, ratios, holes, wall);
   EXPECT_EQ(failures, 0);
 }
 
