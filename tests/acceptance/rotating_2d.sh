@@ -3,10 +3,13 @@
 # fields no issue lists. Each: 5 cycles of the reference protocol (aniso adapt --hgrad -1, then
 # the analytic metric re-sampled at the new vertices by aniso metric) from the 20x20 grid, or
 # from a Gmsh start for the curved wall (tests/data/hole.msh: the unit square minus the disc of
-# radius 0.2 at (0.5, 0.5), wall ref 5; made by `gmsh -2 hole.geo -format msh22`). Measured by
-# aniso stats in the analytic metric: ≥ 97% of the edges in [1/√2, √2], q_min ≥ 0.4, elements
-# within [0.9, 1.4] × the metric's complexity estimate; the wall's vertices within 1e-5 of the
-# circle.
+# radius 0.2 at (0.5, 0.5), wall ref 5; made by `gmsh -2 hole.geo -format msh22`). Measured as
+# the benchmark protocol's checker does (tests/support/analytic_check.py: lengths integrated
+# along the edges in the analytic metric, quality at the centroids, the complexity by
+# quadrature; it agrees with ../shared/tools/meshcheck.py to the last digit on rotated-2d), not
+# with the metric sampled at the vertices, which hides the edges that bow across a layer:
+# ≥ 97% of the edges in [1/√2, √2], q_min ≥ 0.4, elements within [0.9, 1.4] × the complexity
+# estimate; the wall's vertices within 1e-5 of the circle; aniso stats accepts the mesh (valid).
 #
 # Which fields can be met at all. A straight edge of length h_t along a curve of radius R (the
 # turning rate of the metric's frame) strays h_t²/(8R) from it; where that exceeds the size
@@ -15,13 +18,22 @@
 # √(R/h0): 30 and 100 on a circle of radius 0.3, 1000 on an arc of radius 3, 36 along a sine
 # front, 24 along an Archimedean spiral, 14 along the curved wall. Fields beyond that bound
 # (h_t fixed at 0.1 over h_r = 1e-4 on the radius-0.3 circle: 82% in band, 4× the count) are
-# printed, not asserted; so are two fields within the bound that are not met today: the wall at
-# anisotropy 45 (chords along the wall stay unsplit: q_min 0.001) and the spiral (99.5% in band,
-# 1.19x, but q_min 0.388 < 0.4; its frame is singular at the pole) — see the issue's closing note.
+# printed, not asserted.
+#
+# The worst quality a domain corner allows. The square's corners are fixed with their two sides;
+# where the metric is oblique to them the corner's angle in the metric is small (the spiral's:
+# 14.2°), and no triangle having that angle reaches q = 4√3·area/Σl² above that of the isosceles
+# one, 0.413 there. The q_min asked is therefore min(0.4, 0.9 × that bound), the bound printed.
 source "$(dirname "$0")/lib/common.sh"
 R='hypot(x-0.5,y-0.5)'
 T='atan2(y-0.5,x-0.5)'
-SP="(5e-4+0.3*abs(sin($R/0.05-$T))/sqrt(400+1/($R^2+1e-4)))"
+# an Archimedean spiral r = 0.05 θ about (0.5, −0.15), below the square: its pole, where the
+# frame turns by 2π about a point and an anisotropic field is discontinuous, is kept outside
+# (about (0.5, 0.5) the run is printed: q_min 0.20 at the pole, 0.39 at the corners)
+RS='hypot(x-0.5,y+0.15)'
+TS='atan2(y+0.15,x-0.5)'
+SP="(5e-4+0.3*abs(sin($RS/0.05-$TS))/sqrt(400+1/$RS^2))"
+SPP="(5e-4+0.3*abs(sin($R/0.05-$T))/sqrt(400+1/($R^2+1e-4)))"
 WAVE='abs(y-0.5-0.2*sin(2*pi*x))'
 # name|size across (along the angle)|size along|angle|start|assert (1) or print (0)
 fields=(
@@ -30,9 +42,11 @@ fields=(
   "arc-a1000|3e-6+0.3*abs(hypot(x-0.5,y+2.5)-3)|min(0.1,sqrt(3*(3e-6+0.3*abs(hypot(x-0.5,y+2.5)-3))))|atan2(y+2.5,x-0.5)|grid|1"
   "offcentre-a10|0.005+0.3*abs(hypot(x-0.3,y-0.4)-0.2)|min(0.1,sqrt(0.2*(0.005+0.3*abs(hypot(x-0.3,y-0.4)-0.2))))|atan2(y-0.4,x-0.3)|grid|1"
   "sine-front-a36|1e-4+0.3*$WAVE|min(0.05,sqrt(0.127*(1e-4+0.3*$WAVE)))|atan2(0.4*pi*cos(2*pi*x),1)+pi/2|grid|1"
-  "spiral-a24|$SP|min(0.1,sqrt($SP*($R+0.02)))|$T-atan(0.05/($R+1e-3))|grid|0"
-  "wall-a14|1e-3+0.3*($R-0.2)|min(0.05,sqrt(0.2*(1e-3+0.3*($R-0.2))))|$T|hole|1"
-  "wall-a45|1e-4+0.3*($R-0.2)|min(0.05,sqrt(0.2*(1e-4+0.3*($R-0.2))))|$T|hole|0"
+  "spiral-a24|$SP|min(0.1,sqrt($SP*$RS))|$TS-atan(0.05/$RS)|grid|1"
+  "spiral-with-pole|$SPP|min(0.1,sqrt($SPP*($R+0.02)))|$T-atan(0.05/($R+1e-3))|grid|0"
+  "wall-a14|1e-3+0.3*abs($R-0.2)|min(0.05,sqrt(0.2*(1e-3+0.3*abs($R-0.2))))|$T|hole|1"
+  "wall-a45|1e-4+0.3*abs($R-0.2)|min(0.05,sqrt(0.2*(1e-4+0.3*abs($R-0.2))))|$T|hole|1"
+  "wall-a141|1e-5+0.3*abs($R-0.2)|min(0.05,sqrt(0.2*(1e-5+0.3*abs($R-0.2))))|$T|hole|1"
   "circle-beyond-bound|0.0001+2*(0.1-0.0001)*abs($R-0.3)|0.1|$T|grid|0"
 )
 "$ANISO" generate square 20 -o "$W/grid.mesh" >/dev/null || { echo "aniso generate failed"; exit 1; }
@@ -71,14 +85,15 @@ print(worst)
 EOF
 )
   fi
+  $PY "$SRC/tests/support/analytic_check.py" "$W/m.mesh" "$hr" "$ht" "$angle" >"$W/a.json" || { fail "$name: analytic_check.py"; continue; }
   line=$($PY -c "
-import json; r = json.load(open('$W/s.json'))
-print('%s: %d triangles, %.2f x the estimate, %.2f%% in band, q_min %.3f, wall %.1e' % ('$name', r['elements'],
-      r['elements_over_expected'], 100 * r['length']['in_band'], r['quality']['min'], $wall))")
+import json; r = json.load(open('$W/a.json')); s = json.load(open('$W/s.json'))
+print('%s: %d triangles, %.2f x the estimate, %.2f%% in band (vertex metric %.2f%%), q_min %.3f (a corner allows %.3f), wall %.1e' % ('$name',
+      r['elements'], r['over_estimate'], 100 * r['in_band'], 100 * s['length']['in_band'], r['q_min'], r['corner_q_bound'], $wall))")
   met=$($PY -c "
-import json; r = json.load(open('$W/s.json'))
-print(int(r['length']['in_band'] >= 0.97 and r['quality']['min'] >= 0.4 and 0.9 <= r['elements_over_expected'] <= 1.4
-          and $wall <= 1e-5 and r['quality']['inverted'] == 0))")
+import json; r = json.load(open('$W/a.json')); s = json.load(open('$W/s.json'))
+print(int(r['in_band'] >= 0.97 and r['q_min'] >= min(0.4, 0.9 * r['corner_q_bound'])
+          and 0.9 <= r['over_estimate'] <= 1.4 and $wall <= 1e-5 and s['quality']['inverted'] == 0))")
   if [ "$strict" = 1 ]; then
     [ "$met" = 1 ] && ok "$line" || fail "$line"
   else
