@@ -19,8 +19,8 @@ out=$W/section.md
 {
   echo "## Turning metric fields (issue 15): 2D conformity where the principal directions rotate"
   echo
-  echo "\`bench/rotating_2d.sh\` on $(date +%F), $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), build type"
-  echo "$(grep -m1 CMAKE_BUILD_TYPE: "$(dirname "$ANISO")/../CMakeCache.txt" 2>/dev/null | sed 's/.*=//'): tests/acceptance/rotating_2d.sh"
+  echo "\`bench/rotating_2d.sh\` on $(date +%F), $(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')), build type"
+  echo "$(grep -m1 CMAKE_BUILD_TYPE: "$(dirname "$ANISO")/../CMakeCache.txt" 2>/dev/null | sed 's/.*=//'), of tests/acceptance/rotating_2d.sh"
   echo "(5 cycles of adapt --hgrad -1 + the analytic metric re-sampled, from the 20x20 grid or tests/data/hole.msh),"
   echo "all fields in ${secs} s, exit $rc. In band and q_min as the protocol's checker measures them (the analytic metric"
   echo "along each edge, at each centroid); the vertex-metric figure is \`aniso stats\`'. Targets: >= 97% in band, q_min >="

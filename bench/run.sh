@@ -7,7 +7,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
 BUILD=${BUILD:-$root/build}
 "$here/kernels.sh" "$BUILD"
-for script in adapt_2d metric_2d adapt_3d solve_2d; do
+for script in adapt_2d metric_2d adapt_3d solve_2d rotating_2d h1_2d; do
   echo "== bench/$script.sh" >&2
   "$here/$script.sh" "$BUILD/bin/aniso"
 done
