@@ -39,8 +39,8 @@ out=$W/section.md
   echo "|---|---|---|---|---|"
   for p in "${pairs[@]}"; do
     h=${p%% *}
-    ex=$(grep -o "number_of_executed_units: [0-9]*" "$W/$h.log" | grep -o "[0-9]*$")
-    nu=$(grep -o "new_units_added: [0-9]*" "$W/$h.log" | grep -o "[0-9]*$")
+    ex=$(grep -o "number_of_executed_units: *[0-9]*" "$W/$h.log" | grep -o "[0-9]*$")
+    nu=$(grep -o "new_units_added: *[0-9]*" "$W/$h.log" | grep -o "[0-9]*$")
     cpu=$(awk '{printf "%.0f", $1 + $2}' "$W/$h.cpu")
     found=$(ls "$W/art_$h" | wc -l)
     echo "| $h | ${ex:-?} | $cpu | ${nu:-?} | $found |"

@@ -12,7 +12,15 @@ function(aniso_test_layer name)
   target_link_libraries(test_${name} PRIVATE ${T_DEPS} aniso_test_support GTest::gtest GTest::gtest_main)
   target_compile_definitions(test_${name} PRIVATE
     ANISO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ANISO_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${name};${T_LABELS}")
+  if(T_LABELS)
+    # One ctest case for the whole executable: gtest_discover_tests's PROPERTIES flattens a label
+    # list, so "stress;slow" gave the stress the label "stress" alone and `-LE slow` (make
+    # sanitize, make test-fast) ran it anyway.
+    add_test(NAME ${name} COMMAND test_${name})
+    set_tests_properties(${name} PROPERTIES LABELS "${name};${T_LABELS}" TIMEOUT 1500)
+  else()
+    gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${name}")
+  endif()
 endfunction()
 
 file(GLOB support_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)

@@ -11,9 +11,12 @@
 
 namespace aniso_fuzz {
 
-/// Writes data to a per-process file ending in `extension` and returns its path.
+/// Writes data to a per-process file ending in `extension` and returns its path. In /dev/shm
+/// (memory) when there is one: in /tmp on this machine's disk a quarter of each harness's time
+/// went to waiting for the writes (700 s of wall time gave 390-520 s of CPU).
 inline std::string as_file(const uint8_t* data, size_t size, const std::string& extension) {
-  static const std::string stem = "/tmp/aniso-fuzz-" + std::to_string(getpid());
+  static const std::string stem =
+      std::string(access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp") + "/aniso-fuzz-" + std::to_string(getpid());
   const std::string path = stem + extension;
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) return path;

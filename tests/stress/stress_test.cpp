@@ -8,7 +8,7 @@
 // start's), every
 // coordinate finite, the count within a band of the metric's estimate — or, for ungraded fields
 // that have no unit mesh, the run saying so (run_case) — and no exception. A failure prints its seed; ANISO_STRESS_SEED=s replays case s alone and
-// ANISO_STRESS_CASES=n changes the number of cases (default 200).
+// ANISO_STRESS_CASES=n changes the number of cases (default 200), ANISO_STRESS_FIRST=s the first seed.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -269,7 +269,8 @@ CaseResult run_case(std::uint64_t seed) {
 TEST(Stress, RandomFieldsAndStarts) {
   const char* one = std::getenv("ANISO_STRESS_SEED");
   const char* count = std::getenv("ANISO_STRESS_CASES");
-  const std::uint64_t first = one ? std::strtoull(one, nullptr, 10) : 1;
+  const char* from = std::getenv("ANISO_STRESS_FIRST");  // the first seed of a run (default 1)
+  const std::uint64_t first = one ? std::strtoull(one, nullptr, 10) : from ? std::strtoull(from, nullptr, 10) : 1;
   // 200 by default keeps make test near its 10 minutes (about 150 s here; 300 took 225 s once
   // anisotropy 10⁴ and the curved start were in); the 1000-case run is recorded in
   // bench/RESULTS.md ("robustness")
