@@ -228,8 +228,14 @@ class Engine {
   /// Moves along the boundary (smoothing) stay on the reconstructed curve and add none.
   double boundary_drift(Index v) const { return static_cast<size_t>(v) < drift_.size() ? drift_[v] : 0.0; }
   void raise_drift(Index v, double d) {
-    if (!(d > boundary_drift(v))) return;
-    if (drift_.size() <= static_cast<size_t>(v)) drift_.resize(static_cast<size_t>(mesh_.vertex_capacity()) + 1024, 0.0f);
+    if (d > boundary_drift(v)) set_drift(v, d);
+  }
+  /// Also for a new vertex, whose slot may be a removed vertex's (SimplexMesh reuses them).
+  void set_drift(Index v, double d) {
+    if (drift_.size() <= static_cast<size_t>(v)) {
+      if (!(d > 0)) return;
+      drift_.resize(static_cast<size_t>(mesh_.vertex_capacity()) + 1024, 0.0f);
+    }
     drift_[v] = static_cast<float>(d);
   }
 

@@ -89,7 +89,7 @@ void Engine<D, Model>::commit_split(CavityT& cav) {
   const Index v = m.new_vertex(cav.point.x, cav.vertex_ref, cav.vertex_tag);
   model_.store(v, cav.point);
   cav.created = v;
-  if (cav.vertex_tag & kTagBoundary) raise_drift(v, std::max(boundary_drift(a), boundary_drift(b)));
+  set_drift(v, (cav.vertex_tag & kTagBoundary) ? std::max(boundary_drift(a), boundary_drift(b)) : 0.0);
   const int n = sh.size();
   verts_.clear();  // the b-halves, by shell position
   for (int k = 0; k < n; ++k) {
