@@ -225,7 +225,8 @@ class Engine {
   /// plus the drift it inherited, passed to a split's new vertex from its edge's ends. Why: each
   /// collapse checks only its own vertex against the new chord; a wall of radius 0.2 coarsened by
   /// a large field (the randomized stress, hausd 0.01) ended with chords 0.017 from the circle.
-  /// Moves along the boundary (smoothing) stay on the reconstructed curve and add none.
+  /// Slides along the boundary add none: they stay on the reconstructed curve, and the chords
+  /// they lengthen are held within hausd by ball_valid_at (ball_chords_).
   double boundary_drift(Index v) const { return static_cast<size_t>(v) < drift_.size() ? drift_[v] : 0.0; }
   void raise_drift(Index v, double d) {
     if (d > boundary_drift(v)) set_drift(v, d);
