@@ -137,6 +137,7 @@ class NoField final : public MetricField<D> {
     ANISO_CHECK(false, "a stored-metric model was asked for a new point");
     return {};
   }
+  bool samples() const override { return false; }
 };
 
 /// -nosurf: every boundary facet required for the run (no split, swap or collapse touches it)

@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "core/vec.hpp"
+#include "metric/log_euclidean.hpp"
 
 namespace aniso {
 
@@ -85,6 +86,60 @@ inline double metric_edge_length(const double* a, const double* b, const Sym<D>&
 template <int D>
 inline double metric_midpoint_parameter(const Vec<D>& e, const Sym<D>& ma, const Sym<D>& mb) {
   return geometric_midpoint_parameter(metric_length(ma, e), metric_length(mb, e));
+}
+
+/// The length density sqrt(eᵀ M e) of e in the log-Euclidean mean M = exp((Sa + Sb)/2) of two
+/// metrics given by their logarithms Sa, Sb: the metric mid-way along an edge whose end metrics
+/// need not share their eigenvectors. Where the principal directions turn along the edge (polar
+/// and circular layers) the end densities overstate it: a chord of a circle of radius R crosses
+/// the radial size h_r at an angle L/2R at both ends and runs along the circle at its middle.
+inline double log_euclidean_mid_density(const Sym3& sa, const Sym3& sb, const Vec3& e) {
+  const Sym3 s = 0.5 * (sa + sb);
+  const double scale = std::exp((s.m[0] + s.m[2] + s.m[5]) / 3.0);  // the shape below has det 1
+  return std::sqrt(scale * quad_form(log_euclidean_shape(s), e));
+}
+
+/// How far apart the eigenvectors of two metrics are: ‖AB − BA‖²_F / (‖A‖²_F ‖B‖²_F). 0 when
+/// they commute (constant frames, isotropic or one-directional fields); for two strongly and
+/// equally anisotropic metrics turned by φ about an axis, sin²(2φ)/2 (2φ² for small turns, and 0
+/// again at 90°, where the axes swap and the metrics commute). 18 products: cheaper than the
+/// exponential it lets the length skip.
+inline double frame_turn2(const Sym3& a, const Sym3& b) {
+  const double a11 = a.m[0], a12 = a.m[1], a22 = a.m[2], a13 = a.m[3], a23 = a.m[4], a33 = a.m[5];
+  const double b11 = b.m[0], b12 = b.m[1], b22 = b.m[2], b13 = b.m[3], b23 = b.m[4], b33 = b.m[5];
+  // C = AB − BA is antisymmetric: C_ij = (AB)_ij − (AB)_ji
+  const double c12 = (a11 * b12 + a12 * b22 + a13 * b23) - (a12 * b11 + a22 * b12 + a23 * b13);
+  const double c13 = (a11 * b13 + a12 * b23 + a13 * b33) - (a13 * b11 + a23 * b12 + a33 * b13);
+  const double c23 = (a12 * b13 + a22 * b23 + a23 * b33) - (a13 * b12 + a23 * b22 + a33 * b23);
+  auto frob2 = [](const Sym3& m) {
+    return m.m[0] * m.m[0] + m.m[2] * m.m[2] + m.m[5] * m.m[5] + 2.0 * (m.m[1] * m.m[1] + m.m[3] * m.m[3] + m.m[4] * m.m[4]);
+  };
+  return 2.0 * (c12 * c12 + c13 * c13 + c23 * c23) / (frob2(a) * frob2(b));
+}
+
+/// Edge length with a third density lm at the middle: the geometric rule on each half,
+/// L = (logmean(la, lm) + logmean(lm, lb)) / 2. Equal to geometric_edge_length(la, lb) when
+/// lm = sqrt(la lb) (the geometric model's own middle), so it only departs from it where the
+/// middle metric says the edge is shorter (or longer) than its ends do.
+inline double two_piece_edge_length(double la, double lm, double lb) {
+  return 0.5 * (geometric_edge_length(la, lm) + geometric_edge_length(lm, lb));
+}
+
+/// Where, as a fraction t of the edge, the length from a reaches the fraction f of the whole
+/// under the two-piece rule of two_piece_edge_length (the geometric rule within each half).
+inline double two_piece_split_parameter(double la, double lm, double lb, double f) {
+  const double l1 = 0.5 * geometric_edge_length(la, lm), l2 = 0.5 * geometric_edge_length(lm, lb);
+  const double goal = f * (l1 + l2);
+  // in one half, from density p to q: t = ln(1 + g (r − 1)) / ln r, r = q/p, g the fraction of it
+  auto within = [](double p, double q, double g) {
+    const double r = q / p;
+    if (!(r > 0) || !std::isfinite(r)) return g;
+    if (std::fabs(r - 1.0) < 1e-3) return g + 0.5 * g * (1.0 - g) * (r - 1.0);
+    return std::log1p(g * (r - 1.0)) / std::log(r);
+  };
+  if (!(l1 + l2 > 0)) return f;
+  if (goal <= l1) return 0.5 * within(la, lm, l1 > 0 ? goal / l1 : 0.0);
+  return 0.5 + 0.5 * within(lm, lb, l2 > 0 ? (goal - l1) / l2 : 1.0);
 }
 
 }  // namespace aniso

@@ -23,6 +23,9 @@ class MetricField {
   virtual ~MetricField() = default;
   /// The metric at p; `hint` is a previous sample's hint near p, or kNone.
   virtual MetricSample<D> eval(const Vec<D>& p, Index hint) const = 0;
+  /// Whether eval may be called: false for a model that only measures stored vertex metrics
+  /// (aniso stats), which then reads edges from their ends alone.
+  virtual bool samples() const { return true; }
 };
 
 /// A field given by a function of the position (no hint needed).

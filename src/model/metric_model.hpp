@@ -5,7 +5,8 @@
 ///
 /// Each vertex carries its metric (sampled from the field when the vertex is made or moved), its
 /// logarithm and a hint for the next field query near it. Edge lengths use the two endpoint
-/// metrics with the geometric rule of metric/length.hpp. Element quality is the mean ratio of
+/// metrics with the geometric rule of metric/length.hpp, and in space a middle metric where the
+/// endpoint metrics turn (length()). Element quality is the mean ratio of
 /// metric/quality.hpp in the mean of the vertex metrics:
 ///   - log-Euclidean, exp(Σ log M_i / (D + 1)) (the default in 3D): across a boundary layer the
 ///     vertex metrics of one tetrahedron differ by factors of two and more, and the plain mean
@@ -58,7 +59,8 @@ class MetricModel {
   /// layer, and the plain mean is cheaper).
   static constexpr MetricMean kDefaultMean = D == 2 ? MetricMean::kArithmetic : MetricMean::kLogEuclidean;
 
-  explicit MetricModel(const MetricField<A>& field, MetricMean mean = kDefaultMean) : field_(field), mean_(mean) {}
+  explicit MetricModel(const MetricField<A>& field, MetricMean mean = kDefaultMean)
+      : field_(field), mean_(mean), mid_density_(D == 3 && A == 3 && reads_logs()), field_middle_(field.samples()) {}
 
   /// Whether the model reads its points' logarithms (only the log-Euclidean mean does).
   bool reads_logs() const { return mean_ == MetricMean::kLogEuclidean; }
@@ -93,9 +95,23 @@ class MetricModel {
     hint_.reserve(n);
   }
 
+  /// Edge length: the geometric rule between the end densities; in space, where the two end
+  /// metrics do not share their eigenvectors, the two-piece rule through the log-Euclidean middle
+  /// metric. On UGAWG polar-1 (axes turning about z) the ends overstated the tangential edges
+  /// of the layer (a chord meets the radial size at an angle at both ends and runs along the
+  /// circle in the middle): the engine made them short, the checker (the field integrated along
+  /// each edge) found 5.4% of the edges out of band, nearly all short; with the middle, 1.2%,
+  /// and 9% fewer elements (reference protocol from 10³). Not in the plane: a triangle's metric
+  /// is the arithmetic mean there (kDefaultMean) and no logarithms are kept; the turning 2D
+  /// fields meet their band with the ends' rule (tests/acceptance/rotating_2d.sh).
   double length(const Point& a, const Point& b) const {
     const Vec<A> e = b.x - a.x;
-    return geometric_edge_length(metric_length(a.m, e), metric_length(b.m, e));
+    const double la = metric_length(a.m, e), lb = metric_length(b.m, e);
+    if constexpr (D == 3 && A == 3) {
+      double lm;
+      if (mid_density(a, b, e, &lm)) return two_piece_edge_length(la, lm, lb);
+    }
+    return geometric_edge_length(la, lb);
   }
   /// Length of a small displacement d at p.
   double local_length(const Point& p, const Vec<A>& d) const { return std::sqrt(quad_form(p.m, d)); }
@@ -106,6 +122,10 @@ class MetricModel {
   /// so t = ln(1 + f(r − 1)) / ln r (t = f for a constant metric; f = ½ is the metric midpoint).
   double split_parameter(const Point& a, const Point& b, double f = 0.5) const {
     const Vec<A> e = b.x - a.x;
+    if constexpr (D == 3 && A == 3) {
+      double lm;
+      if (mid_density(a, b, e, &lm)) return two_piece_split_parameter(metric_length(a.m, e), lm, metric_length(b.m, e), f);
+    }
     const double r = std::sqrt(quad_form(b.m, e) / quad_form(a.m, e));
     if (!(r > 0) || !std::isfinite(r)) return f;
     if (std::fabs(r - 1.0) < 1e-3) return f + 0.5 * f * (1.0 - f) * (r - 1.0);
@@ -140,6 +160,34 @@ class MetricModel {
 
 
  private:
+  /// The length density of e = b − a in the middle metric of the edge, when its end metrics do
+  /// not share their eigenvectors (false otherwise: the ends' rule is then the right one). Up to
+  /// √frame_turn2 = kFieldTurn between the ends' frames (a turn of 8°), the log-Euclidean mean of the two (a
+  /// smoothly turning field, resolved by the edge); beyond, the field itself at the midpoint:
+  /// ends whose frames differ that much do not tell what lies between them (a Hessian metric
+  /// whose eigenvalues cross, as tanh(10 g) of the gyroid: there the log-Euclidean middle alone
+  /// left 0.6-1.4 points more edges out of band than the ends' rule, from 9³, 10³, 11³, and the
+  /// field everywhere 3.3x the time of a converged cycle on polar-1).
+  bool mid_density(const Point& a, const Point& b, const Vec<A>& e, double* lm) const {
+    if (!mid_density_) return false;
+    const double turn2 = frame_turn2(a.m, b.m);
+    if (turn2 <= kCommute * kCommute) return false;
+    if (turn2 > kFieldTurn * kFieldTurn && field_middle_) {
+      *lm = metric_length(field_.eval(0.5 * (a.x + b.x), a.hint).m, e);
+    } else {
+      *lm = log_euclidean_mid_density(a.log, b.log, e);
+    }
+    return true;
+  }
+  /// frame_turn2 below kCommute²: the metrics commute to rounding.
+  static constexpr double kCommute = 1e-9;
+  /// frame_turn2 above kFieldTurn²: the field is asked for the middle metric. On the ends of
+  /// polar-1's edges √frame_turn2 is below 0.18 for 90% of them and above 0.2 for 6%; on the
+  /// gyroid's above 0.2 for 37%. At 0.2: polar-1 as with the log-Euclidean middle everywhere
+  /// (98.6-98.8% in band, 1.17x its time on a converged cycle), the gyroid 90.1-91.2% (the
+  /// ends' rule 89.7-90.9%, the field everywhere 91.4-91.8%).
+  static constexpr double kFieldTurn = 0.2;
+
   /// The mean metric of the D + 1 points (see the header), and its √det; the log-Euclidean mean is
   /// taken up to a scale (determinant 1), which neither quality nor ideal_apex depends on.
   Sym<A> mean_metric(const Point* const* p, double* sqrt_det) const {
@@ -165,6 +213,12 @@ class MetricModel {
 
   const MetricField<A>& field_;
   MetricMean mean_;
+  /// Lengths and split points with the log-Euclidean middle metric (metric/length.hpp's
+  /// two-piece rule) where the end metrics do not commute. In space only: see length().
+  bool mid_density_;
+  /// Whether the field may be asked for the middle metric (not by a model measuring stored
+  /// vertex metrics: aniso stats; the log-Euclidean middle then for every turn).
+  bool field_middle_;
   // per vertex; the logarithms apart, since the arithmetic mean never reads them
   std::vector<double> metric_, log_;
   std::vector<Index> hint_;

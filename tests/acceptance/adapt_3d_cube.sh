@@ -5,7 +5,9 @@
 # kept for the boundary checks. Measured by `aniso stats`, and when ../shared is beside the clone
 # also by the independent checker meshcheck.py with the issue's thresholds:
 #   linear-3d-ugawg: >= 97% of edges in [1/sqrt2, sqrt2], q_min >= 0.35, 0.9-1.5 x the complexity
-#   polar1-3d:       >= 90% in band, q_min >= 0.2, 0.9-2.0 x the complexity
+#   polar1-3d:       >= 90% in band, q_min >= 0.2, 0.9-2.0 x the complexity; issue 15's
+#                    >= 97% in band, and no fall below q_min 0.35 or above 1.6 x (its q_min
+#                    target, 0.45, is not met: 0.38-0.43 over starts 9³-11³)
 # and on both: no inverted or degenerate element, volume 1 to 1e-12, every boundary triangle
 # exactly on the cube face its ref names, every boundary face listed once. The thresholds are
 # the issue's, with gradation off as in its reference figures; with the default gradation the
@@ -18,12 +20,16 @@
 #                    (0.4552 / 0.4552), elements over target 1.153 / 1.168 (1.164 / 1.179)
 #   polar1-3d:       in band 0.9989 / 0.9465 (0.9986 / 0.9439), q_min 0.4109 / 0.4057
 #                    (0.4085 / 0.3927), over target 1.550 / 1.552 (1.553 / 1.555)
+# Since the model's lengths read the log-Euclidean middle metric in space (MetricModel::length):
+#   polar1-3d:       in band 0.9988 / 0.9874, q_min 0.4147 / 0.415, over target 1.403 / 1.405
 # aniso stats measures in the vertex metrics, log-Euclidean interpolated along an edge: the
 # metric the adapter sees. meshcheck integrates the analytic metric at 5 Gauss points and takes
 # the quality at the centroid. Where the axes turn from vertex to vertex (polar-1) the two differ
-# systematically: stats reads 5.2-5.5 points more in band and 0.005-0.016 more q_min. So the
+# systematically: stats read 5.2-5.5 points more in band and 0.005-0.016 more q_min (1.1 points
+# and 0.000 since the middle metric). So the
 # thresholds on the stats figures are raised by the largest measured gap, rounded up to 0.005, to
-# be as strict as the issue's on meshcheck's: polar1-3d in band >= 0.955, q_min >= 0.22;
+# be as strict as the issue's on meshcheck's: polar1-3d in band >= 0.955, q_min >= 0.22, since
+# the middle metric issue 15's 0.97 + 0.015 = 0.985 (gap 0.0114) and the guard q_min >= 0.36;
 # linear-3d-ugawg in band >= 0.975 (gap 0.001), q_min >= 0.35 (no gap). The targets differ the
 # other way: stats integrates the vertex metrics on the mesh (linear: 39526 tetrahedra, 0.14% over
 # the closed form 39471), meshcheck a midpoint rule on a 160³ grid (39016, 1.2% under it), so the
@@ -85,8 +91,8 @@ for case_ in linear-3d-ugawg polar1-3d; do
         check_json "$tag" "$json" "r['length']['in_band'] >= 0.975" "r['quality']['min'] >= 0.35" \
           "0.9 <= r['elements_over_expected'] <= 1.5"
       else
-        check_json "$tag" "$json" "r['length']['in_band'] >= 0.955" "r['quality']['min'] >= 0.22" \
-          "0.9 <= r['elements_over_expected'] <= 2.0"
+        check_json "$tag" "$json" "r['length']['in_band'] >= 0.985" "r['quality']['min'] >= 0.36" \
+          "0.9 <= r['elements_over_expected'] <= 1.6"
       fi
     fi
     have_tools "cross-check with meshcheck.py" || continue
@@ -98,7 +104,7 @@ for case_ in linear-3d-ugawg polar1-3d; do
     if [ "$case_" = linear-3d-ugawg ]; then
       check_json "$tag/meshcheck" "$ref" "r['len_in_range'] >= 0.97" "r['q_min'] >= 0.35" "0.9 <= r['elements_over_target'] <= 1.5"
     else
-      check_json "$tag/meshcheck" "$ref" "r['len_in_range'] >= 0.90" "r['q_min'] >= 0.2" "0.9 <= r['elements_over_target'] <= 2.0"
+      check_json "$tag/meshcheck" "$ref" "r['len_in_range'] >= 0.97" "r['q_min'] >= 0.35" "0.9 <= r['elements_over_target'] <= 1.6"
     fi
   done
 done

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "metric/ellipse.hpp"
+#include "metric/spd.hpp"
 #include "metric_test_util.hpp"
 
 namespace aniso {
@@ -151,6 +152,84 @@ TEST(MetricEdgeLength, ScalesLinearlyWithTheEdge) {
     EXPECT_NEAR(metric_edge_length(3.0 * e, ma, mb), 3.0 * metric_edge_length(e, ma, mb),
                 3e-14 * metric_edge_length(e, ma, mb));  // quad forms of κ = 1e4 metrics
   }
+}
+
+// The polar-1 metric of UGAWG at (x, y): h_r across circles about z, h_t = h_z = 0.1.
+Sym3 polar_metric(double x, double y) {
+  const double r = std::hypot(x, y), th = std::atan2(y, x);
+  const double hr = 1e-3 + 2.0 * (0.1 - 1e-3) * std::fabs(r - 0.5);
+  const Vec3 er{{std::cos(th), std::sin(th), 0}}, et{{-std::sin(th), std::cos(th), 0}}, ez{{0, 0, 1}};
+  return testing::compose<3>({1 / (hr * hr), 100.0, 100.0}, {er, et, ez});
+}
+// ∫₀¹ sqrt(eᵀ M(a + t e) e) dt of the polar metric, by the midpoint rule on 4000 pieces.
+double polar_integrated_length(const Vec3& a, const Vec3& b) {
+  const Vec3 e = b - a;
+  double sum = 0;
+  const int n = 4000;
+  for (int i = 0; i < n; ++i) {
+    const Vec3 p = a + ((i + 0.5) / n) * e;
+    sum += std::sqrt(quad_form(polar_metric(p.v[0], p.v[1]), e));
+  }
+  return sum / n;
+}
+
+TEST(MidDensity, CommutingMetricsAlongAnAxisGiveTheGeometricMiddle) {
+  // Same axes, sizes 0.1 and 0.4 along the edge: the log-Euclidean middle is sqrt(la lb) and
+  // the two-piece rule is the geometric one.
+  std::mt19937 rng(5);
+  const auto axes = testing::random_rotation<3>(rng);
+  const Sym3 ma = testing::compose<3>({100.0, 4.0, 1.0}, axes), mb = testing::compose<3>({6.25, 9.0, 2.0}, axes);
+  const Vec3 e = 0.3 * axes[0];
+  const double la = metric_length(ma, e), lb = metric_length(mb, e);
+  const double lm = log_euclidean_mid_density(sym_log(ma), sym_log(mb), e);
+  // to the accuracy of log_euclidean_shape's scaled Taylor exponential (~1e-10)
+  EXPECT_NEAR(lm, std::sqrt(la * lb), 1e-10 * lm);
+  EXPECT_NEAR(two_piece_edge_length(la, lm, lb), geometric_edge_length(la, lb), 1e-10 * la);
+  EXPECT_LT(frame_turn2(ma, mb), 1e-24);
+}
+
+TEST(MidDensity, TurningAxesAreSeenAndTheChordOfACircleGetsItsLength) {
+  // A chord of the circle r = 0.5 of length 0.045 (a tangential edge of polar-1's layer): its
+  // ends meet the radial size 1e-3 at an angle 0.045 rad, so their densities say 2.07 while the
+  // field integrated along the chord says 1.11. The two-piece rule gives 1.07 (4% short).
+  const double half = 0.0225 / 0.5;  // half the angle subtended
+  const Vec3 a{{0.5 * std::cos(-half), 0.5 * std::sin(-half), 0.3}}, b{{0.5 * std::cos(half), 0.5 * std::sin(half), 0.3}};
+  const Sym3 ma = polar_metric(a.v[0], a.v[1]), mb = polar_metric(b.v[0], b.v[1]);
+  // the ends' frames are turned by 2·half = 0.09 rad: sin²(2φ)/2 for strong anisotropy
+  EXPECT_NEAR(frame_turn2(ma, mb), 0.5 * std::pow(std::sin(4 * half), 2), 0.02 * frame_turn2(ma, mb));
+  const Vec3 e = b - a;
+  const double la = metric_length(ma, e), lb = metric_length(mb, e);
+  const double lm = log_euclidean_mid_density(sym_log(ma), sym_log(mb), e);
+  const double exact = polar_integrated_length(a, b);
+  const double ends = geometric_edge_length(la, lb), two = two_piece_edge_length(la, lm, lb);
+  EXPECT_GT(ends, 1.8 * exact);
+  EXPECT_NEAR(two, exact, 0.05 * exact) << "ends " << ends << " two-piece " << two << " integral " << exact;
+  // the middle density itself is the chord's direction in the middle metric: about |e| / h_t
+  EXPECT_NEAR(lm, std::sqrt(quad_form(polar_metric(0.5 * (a.v[0] + b.v[0]), 0.5 * (a.v[1] + b.v[1])), e)), 0.05 * lm);
+}
+
+TEST(MidDensity, SplitParameterHalvesTheTwoPieceLength) {
+  // For random densities, the length from a to t (the two-piece density integrated) is f·L.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(std::log(0.05), std::log(20.0));
+  for (int trial = 0; trial < 500; ++trial) {
+    const double la = std::exp(u(rng)), lm = std::exp(u(rng)), lb = std::exp(u(rng));
+    const double total = two_piece_edge_length(la, lm, lb);
+    for (double f : {0.1, 0.5, 0.8}) {
+      const double t = two_piece_split_parameter(la, lm, lb, f);
+      ASSERT_GT(t, 0.0);
+      ASSERT_LT(t, 1.0);
+      // density la (lm/la)^(2t) on the first half, lm (lb/lm)^(2t−1) on the second
+      double from_a = 0;
+      const int n = 20000;
+      for (int i = 0; i < n; ++i) {
+        const double s = (i + 0.5) / n * t;
+        from_a += (s < 0.5 ? la * std::pow(lm / la, 2 * s) : lm * std::pow(lb / lm, 2 * s - 1)) * t / n;
+      }
+      EXPECT_NEAR(from_a, f * total, 2e-6 * total) << la << " " << lm << " " << lb << " f " << f;
+    }
+  }
+  EXPECT_EQ(two_piece_split_parameter(1.0, 1.0, 1.0, 0.3), 0.3);
 }
 
 }  // namespace
