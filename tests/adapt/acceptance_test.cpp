@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "metric/ellipse.hpp"
 #include "adapt/adapt_to_metric.hpp"
 #include "analytic.hpp"
 #include "mesh/check.hpp"
@@ -112,9 +113,8 @@ TEST(Acceptance2D, RotatedConstantFiveCycles) {
 std::vector<double> circles_metric(const Mesh& m, double across, double along) {
   std::vector<double> out;
   for (Index v = 0; v < m.n_vertices(); ++v) {
-    const double t = std::atan2(m.point(v)[1] - 0.5, m.point(v)[0] - 0.5), c = std::cos(t), s = std::sin(t);
-    const double a = 1 / (across * across), b = 1 / (along * along);
-    out.insert(out.end(), {a * c * c + b * s * s, (a - b) * c * s, a * s * s + b * c * c});
+    const Sym2 g = metric_from_ellipse(across, along, std::atan2(m.point(v)[1] - 0.5, m.point(v)[0] - 0.5));
+    out.insert(out.end(), g.m.begin(), g.m.end());
   }
   return out;
 }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "metric/ellipse.hpp"
 #include "adapt/adapt_to_metric.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/check.hpp"
@@ -105,9 +106,8 @@ TEST(CurvedBoundary, RemovalsAndSlidesTogetherKeepEveryChordWithinHausd) {
   const Mesh start = read_mesh(std::string(ANISO_SOURCE_DIR) + "/tests/data/hole.msh");
   std::vector<double> metric;
   for (Index v = 0; v < start.n_vertices(); ++v) {
-    const double t = 3.0 * start.point(v)[0], c = std::cos(t), s = std::sin(t);
-    const double a = 1 / (3.0 * 3.0), b = 1 / (0.1 * 0.1);
-    metric.insert(metric.end(), {a * c * c + b * s * s, (a - b) * c * s, a * s * s + b * c * c});
+    const Sym2 g = metric_from_ellipse(3.0, 0.1, 3.0 * start.point(v)[0]);
+    metric.insert(metric.end(), g.m.begin(), g.m.end());
   }
   AdaptToMetricOptions opt;
   opt.hausd = 0.005;

@@ -303,10 +303,9 @@ TEST(Gradation, TurningStretchedFieldKeepsItsLongSizesInMixedSpace) {
   std::vector<double> f;
   for (Index v = 0; v < m.n_vertices(); ++v) {
     const double x = m.point(v)[0], y = m.point(v)[1];
-    const double r = std::hypot(x, y), c = r > 0 ? x / r : 1.0, s = r > 0 ? y / r : 0.0;
-    const double hr = 0.001 + 0.198 * std::fabs(r - 0.5), ht = 0.1;
-    const double lr = 1 / (hr * hr), lt = 1 / (ht * ht);
-    f.insert(f.end(), {lr * c * c + lt * s * s, (lr - lt) * c * s, lr * s * s + lt * c * c});
+    const double r = std::hypot(x, y);
+    const Sym2 g = metric_from_ellipse(0.001 + 0.198 * std::fabs(r - 0.5), 0.1, r > 0 ? std::atan2(y, x) : 0.0);
+    f.insert(f.end(), g.m.begin(), g.m.end());
   }
   // the long (tangential) size of the vertices in the layer, where the field is most stretched
   auto mean_long_size = [&](const std::vector<double>& g) {

@@ -17,6 +17,7 @@
 #include <random>
 #include <string>
 
+#include "metric/ellipse.hpp"
 #include "adapt/adapt_to_metric.hpp"
 #include "metric/complexity.hpp"
 #include "core/error.hpp"
@@ -55,11 +56,7 @@ struct RandomField {
     double h[3];
     for (int i = 0; i < dim; ++i) h[i] = std::pow(10.0, -decades[i] * size[i](x, dim));
     if (dim == 2) {
-      const double t = angle_amplitude[0] * angle[0](x, 2);
-      const double c = std::cos(t), s = std::sin(t), a = 1 / (h[0] * h[0]), b = 1 / (h[1] * h[1]);
-      out[0] = a * c * c + b * s * s;
-      out[1] = (a - b) * c * s;
-      out[2] = a * s * s + b * c * c;
+      metric_from_ellipse(h[0], h[1], angle_amplitude[0] * angle[0](x, 2)).store(out);
       return;
     }
     // R = Rz(γ) Ry(β) Rx(α); M = R diag(1/h²) Rᵀ, stored xx xy yy xz yz zz (Medit order)
