@@ -104,24 +104,65 @@ void refuse_too_many(const Mesh& mesh, const std::vector<double>& metric, const 
 /// randomized stress that have no unit mesh settled or stopped below 10x before that rule.
 constexpr double kRunawayFactor = 10.0;
 
+/// The median over the edges of the output of metric_log_ratio between the edge's end metrics
+/// (stride sym_size(D)). On the randomized stress (300 cases) every run that met its targets
+/// had a median below 1.3, every run that ended outside [0.3, 3] × the metric's element count a
+/// median of at least 2.7: there the field changes within one element, and no mesh has unit
+/// edges.
+template <int D>
+double median_edge_log_ratio(const Mesh& mesh, const std::vector<double>& metric) {
+  const std::vector<Index> edges = unique_edges(mesh);
+  constexpr size_t kN = sym_size(D);
+  std::vector<double> r;
+  r.reserve(edges.size() / 2);
+  for (size_t e = 0; e + 1 < edges.size(); e += 2)
+    r.push_back(metric_log_ratio(Sym<D>::load(&metric[kN * static_cast<size_t>(edges[e])]),
+                                 Sym<D>::load(&metric[kN * static_cast<size_t>(edges[e + 1])])));
+  if (r.empty()) return 0;
+  std::nth_element(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2), r.end());
+  return r[r.size() / 2];
+}
+
+/// Above this median log-ratio the unmet message says that the field changes within its
+/// elements (sizes by e^(2/2) = 2.7× across half of the edges): between the runs that met their
+/// targets (≤ 1.3) and those that ended far from the metric's count (≥ 2.7).
+constexpr double kUnrealisableLogRatio = 2.0;
+
 /// Empty when the operators settled with at least 95% of the edges in [0.71, 1.41]; else why not.
-std::string unmet_targets(const AdaptResult& engine, Index cells, double expected, double in_band) {
+/// `log_ratio` is median_edge_log_ratio of the output.
+std::string unmet_targets(const AdaptResult& engine, Index cells, double expected, double in_band, double log_ratio) {
   if (engine.hit_max_cells) {
     char buf[320];
     std::snprintf(buf, sizeof buf,
                   "the refinement stopped at %.0f times the metric's %.0f elements (%d after the polish): its "
                   "principal directions turn within one of its long sizes, where no mesh has unit edges (a "
-                  "gradation, --hgrad, makes such a field realisable)",
+                  "gradation in metric space, --hgrad-space metric, makes such a field realisable)",
                   kRunawayFactor, expected, static_cast<int>(cells));
     return buf;
   }
-  if (!engine.converged) return "the operators did not settle within " + std::to_string(engine.passes) + " passes";
-  if (in_band < 0.95) {
+  std::string why;
+  if (!engine.converged) {
+    why = "the operators did not settle within " + std::to_string(engine.passes) + " passes";
+  } else if (in_band < 0.95) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "only %.1f%% of the edges have a metric length in [0.71, 1.41]", 100.0 * in_band);
-    return buf;
+    why = buf;
   }
-  return "";
+  // The default gradation (mixed space) lets each size grow with the distance along its own
+  // axis, so it bounds how fast the sizes change but not how fast the axes turn: a graded field
+  // can still turn within one long size. Say so, with the measure, and the rule that does bound
+  // turns (on this output as the next start: its edges resolve the field, the start's did not).
+  if (!why.empty() && log_ratio >= kUnrealisableLogRatio) {
+    char buf[400];
+    std::snprintf(buf, sizeof buf,
+                  ": the metric changes within its elements (across half of the edges a size, in some direction, "
+                  "differs by %.2gx or more between the two ends: the sizes change or the axes turn faster than "
+                  "elements can follow); a gradation in metric space (--hgrad-space metric) on this output as the next "
+                  "start makes it realisable, with more elements",
+                  std::exp(log_ratio / 2));
+    why += buf;
+  }
+  return why;
 }
 
 CellAdjacency cell_adjacency(const Mesh& mesh) {
@@ -305,7 +346,9 @@ AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric
     if (run.old_to_new[v] != kNone) model.point(v, work.point(v)).m.store(&res.metric[kN * static_cast<size_t>(run.old_to_new[v])]);
   if (opt.freeze_boundary) unfreeze_boundary(mesh, run.old_to_new, res.mesh);
   res.times.add("finish", sw.seconds());
-  res.unmet = unmet_targets(res.engine, res.mesh.n_cells(), res.expected_elements, res.after.in_band);
+  const bool settled = !res.engine.hit_max_cells && res.engine.converged && res.after.in_band >= 0.95;
+  res.unmet = unmet_targets(res.engine, res.mesh.n_cells(), res.expected_elements, res.after.in_band,
+                            settled ? 0.0 : median_edge_log_ratio<D>(res.mesh, res.metric));
   return res;
 }
 

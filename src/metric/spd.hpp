@@ -5,6 +5,7 @@
 /// The matrix functions act on the eigenvalues, R f(Λ) Rᵀ (see eigen.hpp). A metric M has units
 /// of 1/length², so sym_sqrt(M) is 1/length, sym_log(M) is dimensionless up to an additive
 /// −2 ln(unit) on the eigenvalues, and sym_inverse(M) is length² (the "size tensor").
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -42,6 +43,30 @@ Sym<D> sym_inv_sqrt(const Sym<D>& m) {
 template <int D>
 Sym<D> sym_pow(const Sym<D>& m, double p) {
   return sym_apply(m, [p](double x) { return std::pow(x, p); });
+}
+
+/// How far apart two metrics are, as the largest |ln λ| over the eigenvalues λ of
+/// A^(-1/2) B A^(-1/2): the sizes of B, in every direction, lie within a factor e^(r/2) of A's.
+/// Zero when A = B, symmetric in A and B, unchanged under a common scaling or rotation; it sees
+/// a turn of the axes as well as a change of the sizes (two metrics of aspect ratio a turned by
+/// 90° are 2 ln a² apart). A unit mesh needs each element's metric nearly constant: across a
+/// unit edge, r stays well below 1 on a realisable field (a gradation β in metric space bounds
+/// it by 2 ln(1 + ln β) per unit length, 0.46 at β = 1.3).
+template <int D>
+double metric_log_ratio(const Sym<D>& a, const Sym<D>& b) {
+  const Sym<D> s = sym_inv_sqrt(a);
+  Sym<D> c;  // S B S, symmetric
+  for (int i = 0; i < D; ++i)
+    for (int j = 0; j <= i; ++j) {
+      double sum = 0;
+      for (int k = 0; k < D; ++k)
+        for (int l = 0; l < D; ++l) sum += s(i, k) * b(k, l) * s(l, j);
+      c(i, j) = sum;
+    }
+  const SymEigen<D> e = sym_eigen(c);
+  double r = 0;
+  for (int i = 0; i < D; ++i) r = std::max(r, std::fabs(std::log(e.values[i])));
+  return r;
 }
 
 /// Inverse of an SPD matrix (units: 1/M). 2D by the adjugate, whose one cancellation (the

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "core/error.hpp"
+#include "metric/ellipse.hpp"
 #include "metric_test_util.hpp"
 
 namespace aniso {
@@ -129,6 +130,25 @@ std::string message_of(int dim, const std::vector<double>& m) {
     return e.what();
   }
   return "";
+}
+
+TEST(MetricLogRatio, SizesAndTurns) {
+  const Sym2 a = metric_from_ellipse(0.1, 0.001, 0.3);
+  EXPECT_NEAR(metric_log_ratio(a, a), 0, 1e-9);
+  // every size halved: eigenvalues ×4
+  EXPECT_NEAR(metric_log_ratio(a, 4.0 * a), std::log(4.0), 1e-9);
+  EXPECT_NEAR(metric_log_ratio(4.0 * a, a), std::log(4.0), 1e-9);
+  // aspect 100 turned by 90°: the long size becomes the short one, λ ratio 100² both ways
+  const Sym2 b = metric_from_ellipse(0.1, 0.001, 0.3 + M_PI / 2);
+  EXPECT_NEAR(metric_log_ratio(a, b), std::log(1e4), 1e-6);
+  // symmetric, and blind to a common rotation
+  const Sym2 c = metric_from_ellipse(0.05, 0.002, 0.5), ar = metric_from_ellipse(0.1, 0.001, 1.3),
+             cr = metric_from_ellipse(0.05, 0.002, 1.5);
+  EXPECT_NEAR(metric_log_ratio(a, c), metric_log_ratio(c, a), 1e-9);
+  EXPECT_NEAR(metric_log_ratio(a, c), metric_log_ratio(ar, cr), 1e-6);
+  // 3D: one size of three changed by 10
+  const Sym3 d{{1, 0, 1, 0, 0, 1}}, e{{1, 0, 100, 0, 0, 1}};
+  EXPECT_NEAR(metric_log_ratio(d, e), std::log(100.0), 1e-9);
 }
 
 TEST(ValidateMetricField, AcceptsGoodField) {

@@ -6,11 +6,14 @@
 // (check_mesh), the boundary kept (every boundary facet on its side of the box or on the circle
 // within 1e-5, the measure unchanged, or on the curved domain between the disc's and the
 // start's), every
-// coordinate finite, the count within a band of the metric's estimate — or, for ungraded fields
-// that have no unit mesh, the run saying so (run_case) — and no exception. A failure prints its seed; ANISO_STRESS_SEED=s replays case s alone and
-// ANISO_STRESS_CASES=n changes the number of cases (default 200), ANISO_STRESS_FIRST=s the first seed.
+// coordinate finite, the count within a band of the metric's estimate — or, for fields that
+// change within the output's elements (no unit mesh), the run saying so (run_case) — and no
+// exception. A failure prints its seed; ANISO_STRESS_SEED=s replays case s alone,
+// ANISO_STRESS_CASES=n changes the number of cases (default 200), ANISO_STRESS_FIRST=s the first
+// seed, ANISO_STRESS_VERBOSE=1 prints one line per case.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -25,6 +28,8 @@
 #include "mesh/check.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/generate.hpp"
+#include "mesh/edges.hpp"
+#include "metric/spd.hpp"
 
 namespace aniso {
 namespace {
@@ -187,16 +192,35 @@ std::string boundary_problem(const Mesh& m) {
   return "";
 }
 
+/// The median over the edges of `mesh` of the metric's log-ratio between the edge's ends
+/// (metric_log_ratio): well below 1 where the field is nearly constant across an edge, as a unit
+/// mesh needs; of order ln(aspect ratio) where the field changes within one element.
+double median_edge_log_ratio(const Mesh& m, const std::vector<double>& metric) {
+  const std::vector<Index> edges = unique_edges(m);
+  std::vector<double> r;
+  r.reserve(edges.size() / 2);
+  const size_t s = sym_size(m.dim);
+  for (size_t e = 0; e + 1 < edges.size(); e += 2) {
+    const double* a = &metric[s * static_cast<size_t>(edges[e])];
+    const double* b = &metric[s * static_cast<size_t>(edges[e + 1])];
+    r.push_back(m.dim == 2 ? metric_log_ratio(Sym2::load(a), Sym2::load(b)) : metric_log_ratio(Sym3::load(a), Sym3::load(b)));
+  }
+  if (r.empty()) return 0;
+  std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
+  return r[r.size() / 2];
+}
+
 struct CaseResult {
   std::string failure;  ///< empty: passed
   double count_ratio = 0;
   bool met = false;
-  bool out_of_band = false;  ///< ungraded, unmet and outside [0.3, 3] × the estimate (see run_case)
+  bool out_of_band = false;  ///< unmet, outside [0.3, 3] × the estimate, its field unrealisable (see run_case)
   bool hole = false;           ///< from the curved Gmsh start
   double wall_deviation = 0;   ///< its wall's largest distance from the circle
 };
 
-CaseResult run_case(std::uint64_t seed) {
+/// One case; `adapted`, when given, receives the adaptation.
+CaseResult run_case(std::uint64_t seed, AdaptToMetricResult* adapted = nullptr) {
   std::mt19937_64 rng(seed);
   const int dim = std::uniform_real_distribution<double>(0, 1)(rng) < 0.7 ? 2 : 3;
   const int n = dim == 2 ? std::uniform_int_distribution<int>(3, 20)(rng) : std::uniform_int_distribution<int>(2, 5)(rng);
@@ -224,12 +248,17 @@ CaseResult run_case(std::uint64_t seed) {
       start = adapt_to_metric(start, scaled(start, first), "first field", o).mesh;
     }
     const RandomField f = random_field(rng, dim);
+    // ANISO_STRESS_DUMP=prefix writes the start and its field (prefix.msh, the metric in it) to replay
+    // a case with the CLI
+    if (const char* dump = std::getenv("ANISO_STRESS_DUMP"))
+      write_mesh_with_metric(std::string(dump) + ".msh", start, scaled(start, f));
     const AdaptToMetricResult r = adapt_to_metric(start, scaled(start, f), "random field", o);
     if (std::getenv("ANISO_STRESS_VERBOSE"))
-      std::printf("seed %llu: dim %d, start %s n %d kind %.2f, hgrad %g, decades %.2f %.2f %.2f, %d cells, expected %.0f, in band %.3f, q_min %.3f, unmet '%s'\n",
+      std::printf("seed %llu: dim %d, start %s n %d kind %.2f, hgrad %g, decades %.2f %.2f %.2f, %d cells, expected %.0f, in band %.3f, q_min %.3f, log-ratio %.3f, unmet '%s'\n",
                   static_cast<unsigned long long>(seed), dim, hole ? "hole" : "grid", n, kind, o.hgrad, f.decades[0], f.decades[1], f.decades[2],
                   static_cast<int>(dim == 2 ? r.mesh.n_triangles() : r.mesh.n_tetrahedra()), r.expected_elements,
-                  r.after.in_band, r.after.quality_min, r.unmet.c_str());
+                  r.after.in_band, r.after.quality_min, median_edge_log_ratio(r.mesh, r.metric), r.unmet.c_str());
+    if (adapted) *adapted = r;
     const MeshCheck check = check_mesh(r.mesh);
     if (!check.ok()) return {"invalid mesh: " + check.summary()};
     for (double x : r.mesh.xyz)
@@ -245,22 +274,58 @@ CaseResult run_case(std::uint64_t seed) {
     res.met = r.unmet.empty();
     // One pass from a start that may be much coarser or finer than the field, the metric known at
     // the start's vertices only: a wide band, for a count that ran away or collapsed. A run that
-    // says it met its targets must be in it. Without gradation, a strongly anisotropic field whose
-    // directions turn within one long size has no unit mesh, and the engine splits until its
-    // pass budget ends (at anisotropy up to 10³, 17 of 200 cases, all ungraded with aspect ratios
-    // over 50, up to 9.8x the estimate; at 10⁴ up to 40x), or, since, until it holds 10 times the
-    // estimate (adapt_to_metric's kRunawayFactor; the last pass may overshoot): such a run must
-    // say so (unmet), and stay below 20x (no runaway).
+    // says it met its targets must be in it. A strongly anisotropic field whose directions turn
+    // within one long size has no unit mesh, and the engine splits until its pass budget ends
+    // (at anisotropy up to 10³, 17 of 200 cases, all ungraded with aspect ratios over 50, up to
+    // 9.8x the estimate; at 10⁴ up to 40x), or, since, until it holds 10 times the estimate
+    // (adapt_to_metric's kRunawayFactor; the last pass may overshoot). The default gradation does
+    // not prevent it: it grows each size with the distance along its own axis, which bounds how
+    // fast sizes change, not how fast axes turn (seeds 688 and 912 of the 1000-case run, graded,
+    // ended at 5.5x and 3.0x). Such a run must say so (unmet), stay below 20x (no runaway), and
+    // its field must be measurably unrealisable at the output's scale: a median edge log-ratio of
+    // at least 2 (its sizes change by 2.7x or more across half of the edges; of 300 cases, the
+    // 40 outside the band had 2.69 to 9.36, the runs that met their targets at most 1.23), so that
+    // an "unmet" on a field a unit mesh could follow still fails here.
     const bool in_band = res.count_ratio > 0.3 && res.count_ratio < 3.0;
     res.out_of_band = !in_band;
-    if (!in_band && (res.met || o.hgrad > 0 || !(res.count_ratio < 20)))
-      return {"count " + std::to_string(cells) + " for " + std::to_string(r.expected_elements) + " expected (" +
-                  (res.met ? "reported as met" : r.unmet) + ", hgrad " + std::to_string(o.hgrad) + ")",
-              res.count_ratio};
+    if (!in_band) {
+      const double log_ratio = median_edge_log_ratio(r.mesh, r.metric);
+      if (res.met || !(res.count_ratio < 20) || !(log_ratio >= 2.0)) {
+        char why[160];
+        std::snprintf(why, sizeof why, ", hgrad %g, median edge log-ratio %.2f)", o.hgrad, log_ratio);
+        return {"count " + std::to_string(cells) + " for " + std::to_string(r.expected_elements) + " expected (" +
+                    (res.met ? "reported as met" : r.unmet) + why,
+                res.count_ratio};
+      }
+    }
   } catch (const std::exception& e) {
     return {std::string("exception: ") + e.what()};
   }
   return res;
+}
+
+TEST(Stress, GradedFieldsThatChangeWithinTheirElementsSaySoAndTheAdviceHolds) {
+  // The two graded cases of the 1000-case run that ended outside [0.3, 3] x the estimate (5.5x
+  // and 3.0x, not settled): their median edge log-ratio is 5.6 and 3.7. The run says that the
+  // field changes within its elements and names the gradation that bounds turns; that gradation,
+  // on the output as the next start, settles with the edges in band (measured: 99.99% and
+  // 99.98%, with 82k and 29k triangles).
+  for (std::uint64_t seed : {688, 912}) {
+    AdaptToMetricResult r;
+    const CaseResult c = run_case(seed, &r);
+    EXPECT_EQ(c.failure, "") << "seed " << seed;
+    EXPECT_TRUE(c.out_of_band) << "seed " << seed;
+    EXPECT_NE(r.unmet.find("changes within its elements"), std::string::npos) << "seed " << seed << ": " << r.unmet;
+    EXPECT_NE(r.unmet.find("--hgrad-space metric"), std::string::npos) << r.unmet;
+    AdaptToMetricOptions o;
+    o.log.verbosity = 0;
+    o.hgrad_space = GradationSpace::kMetric;
+    const AdaptToMetricResult again = adapt_to_metric(r.mesh, r.metric, "graded in metric space", o);
+    EXPECT_TRUE(check_mesh(again.mesh).ok()) << "seed " << seed;
+    EXPECT_EQ(again.unmet, "") << "seed " << seed;
+    EXPECT_GE(again.after.in_band, 0.99) << "seed " << seed;
+    EXPECT_LT(median_edge_log_ratio(again.mesh, again.metric), 1.0) << "seed " << seed;
+  }
 }
 
 TEST(Stress, RandomFieldsAndStarts) {
@@ -292,8 +357,8 @@ TEST(Stress, RandomFieldsAndStarts) {
   }
   char ratios[80] = "none";
   if (ratio_max > 0) std::snprintf(ratios, sizeof ratios, "[%.3f, %.3f]", ratio_min, ratio_max);
-  std::printf("[ stress   ] %d cases, %d failures, %d met every target; %d ungraded runs reported unmet with a count "
-              "outside [0.3, 3] x the estimate; the others' count / estimate in %s; %d from the curved Gmsh start, "
+  std::printf("[ stress   ] %d cases, %d failures, %d met every target; %d runs reported unmet with a count "
+              "outside [0.3, 3] x the estimate on a field that changes within its elements; the others' count / estimate in %s; %d from the curved Gmsh start, "
               "their wall within %.1e of the circle\n",
               cases, failures, met, out_of_band, ratios, holes, wall);
   EXPECT_EQ(failures, 0);
