@@ -125,7 +125,8 @@ double median_edge_log_ratio(const Mesh& mesh, const std::vector<double>& metric
 
 /// Above this median log-ratio the unmet message says that the field changes within its
 /// elements (sizes by e^(2/2) = 2.7× across half of the edges): between the runs that met their
-/// targets (≤ 1.3) and those that ended far from the metric's count (≥ 2.7).
+/// targets (≤ 1.3; UGAWG polar-1's settled mesh, aspect 100 turning 0.2 rad per long edge, 1.36)
+/// and those that ended far from the metric's count (≥ 2.7).
 constexpr double kUnrealisableLogRatio = 2.0;
 
 /// Empty when the operators settled with at least 95% of the edges in [0.71, 1.41]; else why not.
