@@ -107,8 +107,7 @@ constexpr double kRunawayFactor = 10.0;
 /// The median over the edges of the output of metric_log_ratio between the edge's end metrics
 /// (stride sym_size(D)). On the randomized stress (300 cases) every run that met its targets
 /// had a median below 1.3, every run that ended outside [0.3, 3] × the metric's element count a
-/// median of at least 2.7: there the field changes within one element, and no mesh has unit
-/// edges.
+/// median of at least 2.7: there the field changes within one element.
 template <int D>
 double median_edge_log_ratio(const Mesh& mesh, const std::vector<double>& metric) {
   const std::vector<Index> edges = unique_edges(mesh);

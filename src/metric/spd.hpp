@@ -49,9 +49,10 @@ Sym<D> sym_pow(const Sym<D>& m, double p) {
 /// A^(-1/2) B A^(-1/2): the sizes of B, in every direction, lie within a factor e^(r/2) of A's.
 /// Zero when A = B, symmetric in A and B, unchanged under a common scaling or rotation; it sees
 /// a turn of the axes as well as a change of the sizes (two metrics of aspect ratio a turned by
-/// 90° are 2 ln a² apart). A unit mesh needs each element's metric nearly constant: across a
-/// unit edge, r stays well below 1 on a realisable field (a gradation β in metric space bounds
-/// it by 2 ln(1 + ln β) per unit length, 0.46 at β = 1.3).
+/// 90° are ln a² apart). A unit mesh needs each element's metric nearly constant: across the
+/// edges of the meshes that follow their fields r is of order 1 or below (UGAWG polar-1's
+/// settled mesh: median 1.36); a gradation β in metric space bounds it by 2 ln(1 + ln β) across
+/// a unit edge, 0.46 at β = 1.3.
 template <int D>
 double metric_log_ratio(const Sym<D>& a, const Sym<D>& b) {
   const Sym<D> s = sym_inv_sqrt(a);
