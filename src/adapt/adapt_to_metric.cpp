@@ -105,9 +105,10 @@ void refuse_too_many(const Mesh& mesh, const std::vector<double>& metric, const 
 constexpr double kRunawayFactor = 10.0;
 
 /// The median over the edges of the output of metric_log_ratio between the edge's end metrics
-/// (stride sym_size(D)). On the randomized stress (300 cases) every run that met its targets
-/// had a median below 1.3, every run that ended outside [0.3, 3] × the metric's element count a
-/// median of at least 2.7: there the field changes within one element.
+/// (stride sym_size(D)). On the randomized stress (1000 cases) every run that ended outside
+/// [0.3, 3] × the metric's element count had a median of at least 2.69: there the field changes
+/// within one element. A sign, not a separator: the runs that met their targets had 0.48 as
+/// their typical median (graded 2D), up to 1.65 graded and 2.58 ungraded (22 of 637 above 2).
 template <int D>
 double median_edge_log_ratio(const Mesh& mesh, const std::vector<double>& metric) {
   const std::vector<Index> edges = unique_edges(mesh);
@@ -122,10 +123,10 @@ double median_edge_log_ratio(const Mesh& mesh, const std::vector<double>& metric
   return r[r.size() / 2];
 }
 
-/// Above this median log-ratio the unmet message says that the field changes within its
-/// elements (sizes by e^(2/2) = 2.7× across half of the edges): between the runs that met their
-/// targets (≤ 1.3; UGAWG polar-1's settled mesh, aspect 100 turning 0.2 rad per long edge, 1.36)
-/// and those that ended far from the metric's count (≥ 2.7).
+/// Above this median log-ratio an unmet message says that the field changes within its
+/// elements (sizes by e^(2/2) = 2.7× across half of the edges): below every run that ended far
+/// from the metric's count (≥ 2.69), above the graded runs that met their targets (≤ 1.65) and
+/// UGAWG polar-1's settled mesh (aspect 100 turning 0.2 rad per long edge: 1.36).
 constexpr double kUnrealisableLogRatio = 2.0;
 
 /// Empty when the operators settled with at least 95% of the edges in [0.71, 1.41]; else why not.

@@ -283,9 +283,9 @@ CaseResult run_case(std::uint64_t seed, AdaptToMetricResult* adapted = nullptr) 
     // fast sizes change, not how fast axes turn (seeds 688 and 912 of the 1000-case run, graded,
     // ended at 5.5x and 3.0x). Such a run must say so (unmet), stay below 20x (no runaway), and
     // its field must be measurably unrealisable at the output's scale: a median edge log-ratio of
-    // at least 2 (its sizes change by 2.7x or more across half of the edges; of 300 cases, the
-    // 40 outside the band had 2.69 to 9.36, the runs that met their targets at most 1.23), so that
-    // an "unmet" on a field a unit mesh could follow still fails here.
+    // at least 2 (its sizes change by 2.7x or more across half of the edges; of 1000 cases, the
+    // 131 outside the band had 2.69 to 10.5). A necessary sign, not a proof: the runs that met
+    // their targets had up to 1.65 graded, 2.58 ungraded (22 of 637 above 2).
     const bool in_band = res.count_ratio > 0.3 && res.count_ratio < 3.0;
     res.out_of_band = !in_band;
     if (!in_band) {
