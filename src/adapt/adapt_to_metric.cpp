@@ -104,25 +104,6 @@ void refuse_too_many(const Mesh& mesh, const std::vector<double>& metric, const 
 /// randomized stress that have no unit mesh settled or stopped below 10x before that rule.
 constexpr double kRunawayFactor = 10.0;
 
-/// The median over the edges of the output of metric_log_ratio between the edge's end metrics
-/// (stride sym_size(D)). On the randomized stress (1000 cases) every run that ended outside
-/// [0.3, 3] × the metric's element count had a median of at least 2.69: there the field changes
-/// within one element. A sign, not a separator: the runs that met their targets had 0.48 as
-/// their typical median (graded 2D), up to 1.65 graded and 2.58 ungraded (22 of 637 above 2).
-template <int D>
-double median_edge_log_ratio(const Mesh& mesh, const std::vector<double>& metric) {
-  const std::vector<Index> edges = unique_edges(mesh);
-  constexpr size_t kN = sym_size(D);
-  std::vector<double> r;
-  r.reserve(edges.size() / 2);
-  for (size_t e = 0; e + 1 < edges.size(); e += 2)
-    r.push_back(metric_log_ratio(Sym<D>::load(&metric[kN * static_cast<size_t>(edges[e])]),
-                                 Sym<D>::load(&metric[kN * static_cast<size_t>(edges[e + 1])])));
-  if (r.empty()) return 0;
-  std::nth_element(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2), r.end());
-  return r[r.size() / 2];
-}
-
 /// Above this median log-ratio an unmet message says that the field changes within its
 /// elements (sizes by e^(2/2) = 2.7× across half of the edges): below every run that ended far
 /// from the metric's count (≥ 2.69), above the graded runs that met their targets (≤ 1.65) and
@@ -130,8 +111,10 @@ double median_edge_log_ratio(const Mesh& mesh, const std::vector<double>& metric
 constexpr double kUnrealisableLogRatio = 2.0;
 
 /// Empty when the operators settled with at least 95% of the edges in [0.71, 1.41]; else why not.
-/// `log_ratio` is median_edge_log_ratio of the output.
-std::string unmet_targets(const AdaptResult& engine, Index cells, double expected, double in_band, double log_ratio) {
+/// `log_ratio()` gives median_edge_log_ratio of the output (computed only for a run that did not
+/// settle).
+template <class LogRatio>
+std::string unmet_targets(const AdaptResult& engine, Index cells, double expected, double in_band, LogRatio log_ratio) {
   if (engine.hit_max_cells) {
     char buf[320];
     std::snprintf(buf, sizeof buf,
@@ -149,18 +132,20 @@ std::string unmet_targets(const AdaptResult& engine, Index cells, double expecte
     std::snprintf(buf, sizeof buf, "only %.1f%% of the edges have a metric length in [0.71, 1.41]", 100.0 * in_band);
     why = buf;
   }
+  if (why.empty()) return why;
   // The default gradation (mixed space) lets each size grow with the distance along its own
   // axis, so it bounds how fast the sizes change but not how fast the axes turn: a graded field
   // can still turn within one long size. Say so, with the measure, and the rule that does bound
   // turns (on this output as the next start: its edges resolve the field, the start's did not).
-  if (!why.empty() && log_ratio >= kUnrealisableLogRatio) {
+  const double ratio = log_ratio();
+  if (ratio >= kUnrealisableLogRatio) {
     char buf[400];
     std::snprintf(buf, sizeof buf,
                   ": the metric changes within its elements (across half of the edges a size, in some direction, "
                   "differs by %.2gx or more between the two ends: the sizes change or the axes turn faster than "
                   "elements can follow); a gradation in metric space (--hgrad-space metric) on this output as the next "
                   "start makes it realisable, with more elements",
-                  std::exp(log_ratio / 2));
+                  std::exp(ratio / 2));
     why += buf;
   }
   return why;
@@ -347,9 +332,8 @@ AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric
     if (run.old_to_new[v] != kNone) model.point(v, work.point(v)).m.store(&res.metric[kN * static_cast<size_t>(run.old_to_new[v])]);
   if (opt.freeze_boundary) unfreeze_boundary(mesh, run.old_to_new, res.mesh);
   res.times.add("finish", sw.seconds());
-  const bool settled = !res.engine.hit_max_cells && res.engine.converged && res.after.in_band >= 0.95;
   res.unmet = unmet_targets(res.engine, res.mesh.n_cells(), res.expected_elements, res.after.in_band,
-                            settled ? 0.0 : median_edge_log_ratio<D>(res.mesh, res.metric));
+                            [&] { return median_edge_log_ratio(res.mesh, res.metric); });
   return res;
 }
 

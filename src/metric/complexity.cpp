@@ -1,10 +1,12 @@
 #include "metric/complexity.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
 #include "core/error.hpp"
 #include "core/vec.hpp"
+#include "mesh/edges.hpp"
 #include "metric/spd.hpp"
 
 namespace aniso {
@@ -79,6 +81,23 @@ double metric_complexity(int dim, const std::vector<double>& xyz, const std::vec
   ANISO_CHECK(dim == 2 || dim == 3, "complexity is defined in 2D and 3D");
   ANISO_CHECK(metrics.size() % sym_size(dim) == 0, "metric field size is not a multiple of the stride");
   return dim == 2 ? complexity_impl<2>(xyz, cells, metrics) : complexity_impl<3>(xyz, cells, metrics);
+}
+
+double median_edge_log_ratio(const Mesh& mesh, const std::vector<double>& metrics) {
+  ANISO_CHECK(mesh.dim == 2 || mesh.dim == 3, "metric fields are 2D or 3D");
+  const std::vector<Index> edges = unique_edges(mesh);
+  const std::size_t n = sym_size(mesh.dim);
+  ANISO_CHECK(metrics.size() == n * static_cast<std::size_t>(mesh.n_vertices()), "one metric per vertex");
+  std::vector<double> r;
+  r.reserve(edges.size() / 2);
+  for (std::size_t e = 0; e + 1 < edges.size(); e += 2) {
+    const double* a = &metrics[n * static_cast<std::size_t>(edges[e])];
+    const double* b = &metrics[n * static_cast<std::size_t>(edges[e + 1])];
+    r.push_back(mesh.dim == 2 ? metric_log_ratio(Sym2::load(a), Sym2::load(b)) : metric_log_ratio(Sym3::load(a), Sym3::load(b)));
+  }
+  if (r.empty()) return 0;
+  std::nth_element(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2), r.end());
+  return r[r.size() / 2];
 }
 
 double metric_complexity(const Mesh& mesh, const std::vector<double>& metrics) {

@@ -34,6 +34,14 @@ double metric_complexity(int dim, const std::vector<double>& xyz, const std::vec
 /// The same over a planar (dim 2, triangles) or volume (dim 3, tetrahedra) mesh.
 double metric_complexity(const Mesh& mesh, const std::vector<double>& metrics);
 
+/// The median over the edges of a planar or volume mesh of metric_log_ratio between each edge's
+/// two end metrics (stride sym_size(mesh.dim)); 0 without edges. Of order 1 or below where the
+/// field is nearly constant across the elements; on the randomized stress (1000 cases) every
+/// run that ended outside [0.3, 3] × the metric's element count had at least 2.69: there the
+/// field changes within one element. A sign, not a separator: the runs that met their targets
+/// had 0.48 as their typical median (graded 2D), up to 1.65 graded and 2.58 ungraded.
+double median_edge_log_ratio(const Mesh& mesh, const std::vector<double>& metrics);
+
 /// The factor s such that s·M has an expected element count `target_elements`:
 /// s = (N / N(C))^(2/dim), since √det(sM) = s^(dim/2) √det M. complexity, target > 0.
 double complexity_scale_factor(int dim, double complexity, double target_elements);

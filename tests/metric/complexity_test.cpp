@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "mesh/generate.hpp"
@@ -16,6 +17,23 @@ std::vector<double> constant_field(Index n, const Sym<D>& m) {
   std::vector<double> f;
   for (Index v = 0; v < n; ++v) f.insert(f.end(), m.m.begin(), m.m.end());
   return f;
+}
+
+TEST(MedianEdgeLogRatio, ZeroOnAConstantFieldLnFourWhereNeighboursDifferByFour) {
+  const Mesh m = square_grid(1, 1);  // 4 vertices, 4 sides and 1 diagonal
+  ASSERT_EQ(m.n_vertices(), 4);
+  std::vector<double> metric;
+  for (Index v = 0; v < 4; ++v) {
+    const Sym2 g = metric_from_ellipse(0.1, 0.01, 0.4);
+    metric.insert(metric.end(), g.m.begin(), g.m.end());
+  }
+  EXPECT_NEAR(median_edge_log_ratio(m, metric), 0, 1e-9);
+  // the metric ×4 at the vertices with x + y odd: the 4 sides join the two kinds, the diagonal
+  // does not (it joins two of a kind), so the median of {0, ln 4 ×4} is ln 4
+  for (Index v = 0; v < 4; ++v)
+    if (static_cast<int>(std::lround(m.point(v)[0] + m.point(v)[1])) % 2 == 1)
+      for (int k = 0; k < 3; ++k) metric[3 * v + k] *= 4;
+  EXPECT_NEAR(median_edge_log_ratio(m, metric), std::log(4.0), 1e-9);
 }
 
 TEST(Complexity, UnitElementsPerComplexity) {

@@ -28,8 +28,6 @@
 #include "mesh/check.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/generate.hpp"
-#include "mesh/edges.hpp"
-#include "metric/spd.hpp"
 
 namespace aniso {
 namespace {
@@ -192,24 +190,6 @@ std::string boundary_problem(const Mesh& m) {
   return "";
 }
 
-/// The median over the edges of `mesh` of the metric's log-ratio between the edge's ends
-/// (metric_log_ratio): well below 1 where the field is nearly constant across an edge, as a unit
-/// mesh needs; of order ln(aspect ratio) where the field changes within one element.
-double median_edge_log_ratio(const Mesh& m, const std::vector<double>& metric) {
-  const std::vector<Index> edges = unique_edges(m);
-  std::vector<double> r;
-  r.reserve(edges.size() / 2);
-  const size_t s = sym_size(m.dim);
-  for (size_t e = 0; e + 1 < edges.size(); e += 2) {
-    const double* a = &metric[s * static_cast<size_t>(edges[e])];
-    const double* b = &metric[s * static_cast<size_t>(edges[e + 1])];
-    r.push_back(m.dim == 2 ? metric_log_ratio(Sym2::load(a), Sym2::load(b)) : metric_log_ratio(Sym3::load(a), Sym3::load(b)));
-  }
-  if (r.empty()) return 0;
-  std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
-  return r[r.size() / 2];
-}
-
 struct CaseResult {
   std::string failure;  ///< empty: passed
   double count_ratio = 0;
@@ -282,7 +262,7 @@ CaseResult run_case(std::uint64_t seed, AdaptToMetricResult* adapted = nullptr) 
     // not prevent it: it grows each size with the distance along its own axis, which bounds how
     // fast sizes change, not how fast axes turn (seeds 688 and 912 of the 1000-case run, graded,
     // ended at 5.5x and 3.0x). Such a run must say so (unmet), stay below 20x (no runaway), and
-    // its field must be measurably unrealisable at the output's scale: a median edge log-ratio of
+    // its field must measurably change within the output's elements: a median edge log-ratio of
     // at least 2 (its sizes change by 2.7x or more across half of the edges; of 1000 cases, the
     // 131 outside the band had 2.69 to 10.5). A necessary sign, not a proof: the runs that met
     // their targets had up to 1.65 graded, 2.58 ungraded (22 of 637 above 2).
