@@ -22,8 +22,11 @@ SymEigen<2> sym_eigen(const Sym2& m) {
     v = Vec2{{half_diff + r, b}};
   else
     v = Vec2{{b, r - half_diff}};
-  const double n = norm(v);
-  v = (1.0 / n) * v;
+  // hypot, not norm: with an off-diagonal below 1e-154 (a level set's interface term far from
+  // the interface, ~1e-174) the squares underflow, norm(v) was 0 and the vectors NaN; and a
+  // division, not the reciprocal, which overflows for a subnormal n
+  const double n = std::hypot(v[0], v[1]);
+  v = Vec2{{v[0] / n, v[1] / n}};
   e.vectors = {Vec2{{-v[1], v[0]}}, v};
   // The eigenvalue of smaller magnitude by the product formula (det = λ0 λ1): mean ∓ r cancels
   // and loses everything below ε·|λmax|, whereas d / λmax is exact for a diagonal matrix and

@@ -101,6 +101,26 @@ TEST(SymEigen3, Diagonal) {
   EXPECT_EQ(std::fabs(e.vectors[2][1]), 1.0);
 }
 
+// Regression: an isotropic 400 I plus an off-diagonal of 1e-174 (the interface term of a level
+// set metric far from its interface) gave NaN vectors, the squares in norm() underflowing to 0.
+TEST(SymEigen2, TinyOffDiagonalOnEqualDiagonalStaysFinite) {
+  for (double tiny : {1e-174, 1e-200, 1e-310}) {
+    const SymEigen<2> e = sym_eigen(Sym2{{400.0, tiny, 400.0}});
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_DOUBLE_EQ(e.values[k], 400.0) << tiny;
+      // unit to 1e-13: a subnormal 1e-310 carries only ~14 digits itself
+      EXPECT_NEAR(std::hypot(e.vectors[k][0], e.vectors[k][1]), 1.0, 1e-13) << tiny;
+    }
+    const Sym2 back = sym_from_eigen(e);
+    for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isfinite(back.m[k])) << tiny;
+    Sym3 m = Sym3::identity(400.0);
+    m(1, 0) = tiny;
+    m(2, 1) = tiny;
+    const SymEigen<3> f = sym_eigen(m);
+    for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(f.values[k], 400.0) << tiny;
+  }
+}
+
 // A diagonal nearly singular metric (aspect ratio 1e6 in sizes) must keep its small eigenvalue
 // to full relative precision: sizes are 1/sqrt(λ), so an absolute error of ε‖M‖ on λmin would
 // be a relative error of 1e-4 on the largest size.
