@@ -49,8 +49,103 @@ nlohmann::json report_json(const ProblemFile& pf, const SolveLoopResult& r) {
   return j;
 }
 
+/// Writes a text file through the batch (temporary, renamed at commit).
+void write_text(OutputBatch& batch, const std::string& path, const std::string& text) {
+  const std::string tmp = batch.add(path);
+  std::FILE* f = std::fopen(tmp.c_str(), "w");
+  if (!f) throw InputError(path, 0, "cannot write the file");
+  std::fputs(text.c_str(), f);
+  if (std::fclose(f) != 0) throw InputError(path, 0, "cannot write the file");
+}
+
+nlohmann::json transport_report(const ProblemFile& pf, const TransportResult& r) {
+  nlohmann::json j;
+  j["problem"] = pf.path;
+  j["name"] = pf.name;
+  j["steps"] = r.steps;
+  j["dt"] = r.dt;
+  j["remeshes"] = r.remeshes;
+  j["vertices_mean"] = r.vertices_mean;
+  j["vertices_max"] = r.vertices_max;
+  j["vertices"] = r.mesh.n_vertices();
+  j["elements"] = r.mesh.n_cells();
+  j["area_start"] = r.area_start;
+  j["area_end"] = r.area_end;
+  j["area_rel_error"] = r.area_rel_error;
+  j["mass_correction"] = pf.transport->mass_correction;
+  // the largest shift of the mass correction in one step: how far (a length, φ being a distance)
+  // one step's interpolation moved the interface on average
+  j["largest_shift"] = 0.0;
+  for (const TransportStep& s : r.history) j["largest_shift"] = std::max(j["largest_shift"].get<double>(), std::fabs(s.shift));
+  j["shape_error_l1"] = r.shape_error_l1 >= 0 ? nlohmann::json(r.shape_error_l1) : nlohmann::json(nullptr);
+  j["seconds"] = r.seconds;
+  return j;
+}
+
+/// A time-dependent problem: the level-set transport (issue 16).
+int run_transport_problem(const SolveArgs& a, const ProblemFile& pf) {
+  namespace fs = std::filesystem;
+  if (a.verbose >= 1 && !a.json)
+    std::printf("aniso solve %s: %s, level-set transport to t = %g, step %g, remeshing every %d steps\n",
+                a.problem.c_str(), pf.name.c_str(), pf.transport->t_end, pf.transport->dt, pf.interface.every);
+  OutputBatch batch;
+  std::string pvd = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
+  std::string csv = "step,t,vertices,elements,area,shift,remeshed,seconds\n";
+  TransportCallbacks cb;
+  const int last_step = static_cast<int>(std::ceil(pf.transport->t_end / pf.transport->dt - 1e-9));
+  cb.on_step = [&](const TransportStep& s) {
+    char line[200];
+    std::snprintf(line, sizeof line, "%d,%.10g,%d,%d,%.10g,%.6g,%d,%.3f\n", s.step, s.t, s.vertices, s.elements, s.area,
+                  s.shift, s.remeshed ? 1 : 0, s.seconds);
+    csv += line;
+  };
+  double area_start = 0;
+  cb.on_state = [&](const TransportStep& s, const Mesh& mesh, const std::vector<double>& phi) {
+    if (s.step == 0) area_start = s.area;
+    if (a.verbose >= 2 || (a.verbose >= 1 && !a.json && s.step % 10 == 0))
+      std::fprintf(stderr, "%s\n", transport_step_line(s, area_start).c_str());  // progress on stderr
+    if (pf.save_every <= 0 || (s.step % pf.save_every != 0 && s.step != last_step)) return;
+    char name[64];
+    std::snprintf(name, sizeof name, "step_%06d.vtu", s.step);
+    // made once the specification has passed its checks and the first mesh exists, so that a bad
+    // problem leaves nothing behind
+    if (s.step == 0) fs::create_directories(fs::path(a.outdir) / "series");
+    write_vtu(batch.add((fs::path(a.outdir) / "series" / name).string()), mesh, {{"phi", 1, phi}}, {});
+    char entry[160];
+    std::snprintf(entry, sizeof entry, "<DataSet timestep=\"%.10g\" part=\"0\" file=\"series/%s\"/>\n", s.t, name);
+    pvd += entry;
+  };
+  const TransportResult r = run_transport(pf.mesh, *pf.transport, pf.interface, cb);
+  fs::create_directories(a.outdir);
+  const std::string stem = (fs::path(a.outdir) / "solution").string();
+  VertexField phi;
+  phi.kind = VertexField::kScalar;
+  phi.ncomp = 1;
+  phi.values = r.phi;
+  write_mesh(batch.add(stem + ".mesh"), r.mesh);
+  write_medit_sol(batch.add((fs::path(a.outdir) / "phi.sol").string()), 2, {phi});
+  write_vtu(batch.add(stem + ".vtu"), r.mesh, {{"phi", 1, r.phi}}, {});
+  if (pf.save_every > 0) write_text(batch, (fs::path(a.outdir) / "series.pvd").string(), pvd + "</Collection>\n</VTKFile>\n");
+  write_text(batch, (fs::path(a.outdir) / "history.csv").string(), csv);
+  const nlohmann::json report = transport_report(pf, r);
+  write_text(batch, (fs::path(a.outdir) / "report.json").string(), report.dump(2) + "\n");
+  batch.commit();
+  if (a.json)
+    std::printf("%s\n", report.dump().c_str());
+  else if (a.verbose >= 1) {
+    char shape[64] = "";
+    if (r.shape_error_l1 >= 0) std::snprintf(shape, sizeof shape, ", L1 shape error %.4g", r.shape_error_l1);
+    std::printf("final: t = %g after %d steps, %.0f vertices on average (max %d), area %.6g -> %.6g (%.2e)%s, %.1f s; "
+                "wrote %s.mesh, phi.sol, history.csv and report.json\n",
+                pf.transport->t_end, r.steps, r.vertices_mean, r.vertices_max, r.area_start, r.area_end,
+                r.area_rel_error, shape, r.seconds, stem.c_str());
+  }
+  return kDone;
+}
+
 int run_solve(const SolveArgs& a) {
   ProblemFile pf = read_problem_file(a.problem);
+  if (pf.transport) return run_transport_problem(a, pf);
   if (a.target > 0) pf.loop.target = a.target;
   if (a.cycles >= 0) pf.loop.cycles = a.cycles;
   if (a.method == "metric") pf.loop.method = AdaptMethod::kMetric;

@@ -22,11 +22,18 @@ SymEigen<2> sym_eigen(const Sym2& m) {
     v = Vec2{{half_diff + r, b}};
   else
     v = Vec2{{b, r - half_diff}};
-  // hypot, not norm: with an off-diagonal below 1e-154 (a level set's interface term far from
-  // the interface, ~1e-174) the squares underflow, norm(v) was 0 and the vectors NaN; and a
-  // division, not the reciprocal, which overflows for a subnormal n
-  const double n = std::hypot(v[0], v[1]);
-  v = Vec2{{v[0] / n, v[1] / n}};
+  // With an off-diagonal below ~1e-154 (a level set's interface term far from the interface,
+  // ~1e-174) the squares in norm() underflow: n was 0 and the vectors NaN. Such tiny vectors
+  // are normalised by hypot and a division (the reciprocal of a subnormal overflows); the usual
+  // path is kept as it was, bit for bit (a last-bit change of every eigenvector moved the demo's
+  // worst quality from 0.678 to 0.628).
+  const double n = norm(v);
+  if (n > 1e-150)
+    v = (1.0 / n) * v;
+  else {
+    const double h = std::hypot(v[0], v[1]);
+    v = Vec2{{v[0] / h, v[1] / h}};
+  }
   e.vectors = {Vec2{{-v[1], v[0]}}, v};
   // The eigenvalue of smaller magnitude by the product formula (det = λ0 λ1): mean ∓ r cancels
   // and loses everything below ε·|λmax|, whereas d / λmax is exact for a diagonal matrix and

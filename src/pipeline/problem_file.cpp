@@ -166,6 +166,80 @@ void read_loop(const Reader& r, const json& j, LoopSpec& s) {
   if (s.area_ratio != 0 && !(s.area_ratio > 1)) r.fail("adapt.area_ratio", "must be larger than 1");
 }
 
+std::string expression_text(const Reader& r, const json& j, const std::string& key,
+                            const std::vector<std::string>& parameters = {}) {
+  if (!j.is_string()) r.fail(key, "expected an expression string");
+  const std::string text = j.get<std::string>();
+  try {
+    (void)Expression::parse(text, parameters);
+  } catch (const InputError& e) {
+    r.fail(key, first_line(e.what()));
+  }
+  return text;
+}
+
+TransportSpec read_transport(const Reader& r, const json& j) {
+  if (!j.is_object()) r.fail("transport", "expected an object");
+  r.only_keys(j, "transport", {"phi", "velocity", "dt", "t_end", "substeps", "reinit_every", "mass_correction", "exact"});
+  TransportSpec t;
+  for (const char* key : {"phi", "velocity", "dt", "t_end"})
+    if (!j.contains(key)) r.fail(std::string("transport.") + key, "missing");
+  t.phi = expression_text(r, j["phi"], "transport.phi");
+  if (!j["velocity"].is_array() || j["velocity"].size() != 2)
+    r.fail("transport.velocity", "expected [vx, vy], expressions of x, y and t");
+  for (int k = 0; k < 2; ++k)
+    t.velocity[k] = expression_text(r, j["velocity"][k], "transport.velocity[" + std::to_string(k) + "]", {"t"});
+  t.dt = r.number(j["dt"], "transport.dt");
+  t.t_end = r.number(j["t_end"], "transport.t_end");
+  if (!(t.dt > 0)) r.fail("transport.dt", "must be positive");
+  if (!(t.t_end > 0)) r.fail("transport.t_end", "must be positive");
+  if (t.t_end / t.dt > 1e6) r.fail("transport.dt", "more than a million steps to t_end");
+  if (j.contains("substeps")) t.substeps = r.integer(j["substeps"], "transport.substeps", 1, 1000);
+  if (j.contains("reinit_every")) t.reinit_every = r.integer(j["reinit_every"], "transport.reinit_every", 0, 1e6);
+  if (j.contains("mass_correction")) {
+    if (!j["mass_correction"].is_boolean()) r.fail("transport.mass_correction", "expected true or false");
+    t.mass_correction = j["mass_correction"].get<bool>();
+  }
+  if (j.contains("exact")) t.exact = expression_text(r, j["exact"], "transport.exact");
+  return t;
+}
+
+InterfaceSpec read_interface(const Reader& r, const json& j) {
+  if (!j.is_object()) r.fail("interface", "expected an object");
+  r.only_keys(j, "interface", {"every", "width", "layers", "hmax", "hmin", "curvature_error", "band", "initial_cycles"});
+  InterfaceSpec s;
+  if (!j.contains("width")) r.fail("interface.width", "missing (the interface layer's half width, a length)");
+  if (j.contains("every")) s.every = r.integer(j["every"], "interface.every", 0, 1e6);
+  if (j.contains("initial_cycles")) s.initial_cycles = r.integer(j["initial_cycles"], "interface.initial_cycles", 0, 50);
+  const std::pair<const char*, double*> numbers[] = {{"width", &s.width}, {"layers", &s.layers}, {"hmax", &s.hmax},
+                                                      {"hmin", &s.hmin}, {"curvature_error", &s.curvature_error},
+                                                      {"band", &s.band}};
+  for (const auto& [key, value] : numbers) {
+    if (!j.contains(key)) continue;
+    *value = r.number(j[key], std::string("interface.") + key);
+    if (*value < 0 || !std::isfinite(*value)) r.fail(std::string("interface.") + key, "must be a non-negative number");
+  }
+  if (!(s.width > 0)) r.fail("interface.width", "must be positive");
+  if (!(s.layers > 0)) r.fail("interface.layers", "must be positive");
+  if (s.hmax > 0 && s.hmin >= s.hmax) r.fail("interface.hmin", "must be below hmax");
+  return s;
+}
+
+/// The transport problem's sections (the mesh is read already).
+void read_transport_problem(const Reader& r, const json& j, ProblemFile& pf) {
+  r.only_keys(j, "", {"name", "mesh", "transport", "interface", "output"});
+  if (pf.mesh.dim != 2 || pf.mesh.n_tetrahedra() > 0) r.fail("mesh", "transport works on planar triangle meshes");
+  pf.transport = read_transport(r, j["transport"]);
+  if (!j.contains("interface")) r.fail("interface", "missing (how the mesh follows the interface)");
+  pf.interface = read_interface(r, j["interface"]);
+  if (j.contains("output")) {
+    if (!j["output"].is_object()) r.fail("output", "expected an object");
+    r.only_keys(j["output"], "output", {"save_every"});
+    if (j["output"].contains("save_every"))
+      pf.save_every = r.integer(j["output"]["save_every"], "output.save_every", 0, 1e6);
+  }
+}
+
 }  // namespace
 
 ProblemFile read_problem_file(const std::string& path) {
@@ -190,12 +264,17 @@ ProblemFile read_problem_file(const std::string& path) {
   }
   const Reader r(path);
   if (!j.is_object()) r.fail("(top)", "expected a JSON object");
-  r.only_keys(j, "", {"name", "mesh", "equation", "boundary", "supg", "adapt", "exact"});
+  const bool transport = j.contains("transport");
+  if (!transport) r.only_keys(j, "", {"name", "mesh", "equation", "boundary", "supg", "adapt", "exact"});
   ProblemFile pf;
   pf.path = path;
   if (j.contains("name") && j["name"].is_string()) pf.name = j["name"].get<std::string>();
   if (!j.contains("mesh")) r.fail("mesh", "missing");
   pf.mesh = read_mesh_spec(r, j["mesh"]);
+  if (transport) {
+    read_transport_problem(r, j, pf);
+    return pf;
+  }
   const bool planar = pf.mesh.dim == 2 && pf.mesh.n_triangles() > 0 && pf.mesh.n_tetrahedra() == 0;
   const bool volume = pf.mesh.dim == 3 && pf.mesh.n_tetrahedra() > 0;
   if (!planar && !volume) r.fail("mesh", "aniso solve works on planar triangle meshes and tetrahedral meshes");

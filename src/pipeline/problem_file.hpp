@@ -16,12 +16,23 @@
 ///     "exact": "..."                              // optional: e_tot is measured against it
 ///   }
 ///
+/// A transport problem has "transport", "interface" and "output" sections in place of
+/// "equation", "boundary", "supg", "adapt" and "exact":
+///
+///   "transport": {"phi": "sqrt((x-50)^2+(y-75)^2)-15", "velocity": ["...", "..."], "dt": 7.85,
+///                 "t_end": 628, "substeps": 4, "reinit_every": 1, "mass_correction": true,
+///                 "exact": "..."},                 // φ at t_end, optional
+///   "interface": {"every": 1, "width": 0.5, "layers": 4, "hmax": 5, "hmin": 0,
+///                 "curvature_error": 0.002, "band": 0, "initial_cycles": 4},
+///   "output": {"save_every": 10}
+///
 /// Unknown keys are errors (a misspelt key would otherwise silently do nothing).
 #include <optional>
 #include <string>
 
 #include "fem/problem.hpp"
 #include "mesh/mesh.hpp"
+#include "pipeline/transport_loop.hpp"
 
 namespace aniso {
 
@@ -46,6 +57,12 @@ struct ProblemFile {
   Problem problem;
   LoopSpec loop;
   std::optional<std::string> exact;  ///< the exact solution's expression text
+  /// A time-dependent level-set transport (the "transport" section) instead of the steady
+  /// problem: then `problem`, `loop` and `exact` are unused and `interface` says how the mesh
+  /// follows the interface.
+  std::optional<TransportSpec> transport;
+  InterfaceSpec interface;
+  int save_every = 0;  ///< "output": {"save_every": k}: a time-series frame every k steps (0: none)
 };
 
 /// Reads and validates a problem file. Throws InputError naming the file and the key.

@@ -88,4 +88,37 @@ bad box_sizes "mesh.n" '{"mesh": {"box": [0, 0, 0, 1, 1, 1], "n": [2, 2]}, "boun
 bad cube_too_fine "mesh.cube" '{"mesh": {"cube": 1000}, "boundary": []}'
 bad ref_missing_3d "no boundary triangle of the mesh has ref 9" '{"mesh": {"cube": 2}, "boundary": [{"ref": 9, "dirichlet": 0}]}'
 expect_rc 2 "missing problem file" "$ANISO" solve "$W/nope.json"
+
+# level-set transport (issue 16): a disc carried across the square in 8 steps, the report's keys,
+# the outputs, and bad transport sections
+printf '%s\n' '{"name": "disc", "mesh": {"square": 10},
+  "transport": {"phi": "sqrt((x-0.3)^2+(y-0.5)^2)-0.2", "velocity": ["0.5", "0"], "dt": 0.1, "t_end": 0.8,
+                "exact": "sqrt((x-0.7)^2+(y-0.5)^2)-0.2"},
+  "interface": {"width": 0.005, "layers": 4, "hmax": 0.1, "curvature_error": 2e-5, "initial_cycles": 3},
+  "output": {"save_every": 4}}' >"$W/disc.json"
+expect_rc 0 "transport of a disc, 8 steps" "$ANISO" solve "$W/disc.json" -o "$W/disc" --json
+$PY - "$W/out" "$W/disc" <<'PY' && pass "transport report: keys, shape error, area, outputs" || fail "transport report: $(head -c 600 "$W/out")"
+import json, os, sys
+r = json.load(open(sys.argv[1]))
+for k in ["vertices_mean", "vertices_max", "area_start", "area_end", "area_rel_error", "shape_error_l1", "seconds", "steps"]:
+    assert k in r, k
+assert r["steps"] == 8 and r["remeshes"] == 8, r
+assert r["shape_error_l1"] < 1e-4, r["shape_error_l1"]
+assert r["area_rel_error"] < 1e-10, r["area_rel_error"]
+d = sys.argv[2]
+for f in ["solution.mesh", "phi.sol", "solution.vtu", "history.csv", "report.json", "series.pvd",
+          "series/step_000000.vtu", "series/step_000004.vtu", "series/step_000008.vtu"]:
+    assert os.path.getsize(os.path.join(d, f)) > 0, f
+rows = open(os.path.join(d, "history.csv")).read().split()
+assert rows[0].startswith("step,t,vertices") and len(rows) == 10, rows[:2]
+assert open(os.path.join(d, "series.pvd")).read().count("<DataSet") == 3
+PY
+bad transport_no_interface "interface" '{"mesh": {"square": 4}, "transport": {"phi": "x", "velocity": ["1", "0"], "dt": 0.1, "t_end": 1}}'
+bad transport_velocity_size "transport.velocity" '{"mesh": {"square": 4}, "transport": {"phi": "x", "velocity": ["1"], "dt": 0.1, "t_end": 1}, "interface": {"width": 0.1}}'
+bad transport_velocity_variable "transport.velocity\[1\]" '{"mesh": {"square": 4}, "transport": {"phi": "x", "velocity": ["1", "s"], "dt": 0.1, "t_end": 1}, "interface": {"width": 0.1}}'
+bad transport_dt "transport.dt" '{"mesh": {"square": 4}, "transport": {"phi": "x", "velocity": ["1", "0"], "dt": 0, "t_end": 1}, "interface": {"width": 0.1}}'
+bad transport_too_many_steps "million" '{"mesh": {"square": 4}, "transport": {"phi": "x", "velocity": ["1", "0"], "dt": 1e-9, "t_end": 1}, "interface": {"width": 0.1}}'
+bad transport_with_boundary "unknown key" '{"mesh": {"square": 4}, "transport": {"phi": "x", "velocity": ["1", "0"], "dt": 0.1, "t_end": 1}, "interface": {"width": 0.1}, "boundary": []}'
+bad transport_width "interface.width" '{"mesh": {"square": 4}, "transport": {"phi": "x", "velocity": ["1", "0"], "dt": 0.1, "t_end": 1}, "interface": {"width": -1}}'
+bad transport_on_tets "planar" '{"mesh": {"cube": 2}, "transport": {"phi": "x", "velocity": ["1", "0"], "dt": 0.1, "t_end": 1}, "interface": {"width": 0.1}}'
 finish

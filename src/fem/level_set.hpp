@@ -1,0 +1,59 @@
+#pragma once
+/// P1 level sets on planar triangle meshes: the region φ < 0, its area, re-initialisation to a
+/// signed distance, the mass correction, and the shape error against an exact level set
+/// (issue 16).
+///
+/// Convention: the enclosed region is {φ < 0} (inside negative); a vertex with φ = 0 counts as
+/// outside, so every triangle is either uncut, or cut with its zero set a segment between two of
+/// its edges. Everything here is exact for the P1 field (areas by clipping the linear function in
+/// each triangle), so areas and errors measure the discrete interface, not a sampling of it.
+#include <vector>
+
+#include "expr/expr.hpp"
+#include "mesh/mesh.hpp"
+
+namespace aniso {
+
+/// The fraction of a triangle where the linear function with vertex values (a, b, c) is < 0.
+double negative_fraction(double a, double b, double c);
+
+/// The area of {φ < 0} of the P1 field φ (n_vertices values) of a planar triangle mesh.
+double enclosed_area(const Mesh& mesh, const std::vector<double>& phi);
+
+/// The zero set of φ: one segment (x0, y0, x1, y1) per cut triangle, stride 4.
+std::vector<double> zero_segments(const Mesh& mesh, const std::vector<double>& phi);
+
+/// Re-initialisation: φ replaced by the signed distance to its own zero set (the segments of
+/// zero_segments), capped at ±band (|φ| beyond band carries no information the interface metric
+/// or the transport needs, and the cap keeps the search local). The sign of every vertex is kept.
+/// Where the zero set is straight and φ linear across it, the new P1 zero set is the old one;
+/// where it bends, a vertex of a cut triangle gets its distance to the bent polyline, which moves
+/// the zero set by O(h²κ) — the mass correction (shift_to_area) restores the area after. Where
+/// the zero set meets the domain's boundary, the vertices near its end get their distance to the
+/// end point, which bends the zero set in the cut triangles there.
+/// Returns the number of cut triangles. Throws InputError for band ≤ 0 or a wrong size.
+Index redistance(const Mesh& mesh, std::vector<double>& phi, double band);
+
+/// The mass correction: φ ← φ + c with the constant c (found by bisection to 1e-12 of the area)
+/// that makes enclosed_area equal `area`. For a signed distance it moves the interface by −c
+/// along its normal, uniformly: a global correction, not a local one. Returns c (0 when the area
+/// already matches or no shift within ±band can reach it: then φ is left as it is).
+double shift_to_area(const Mesh& mesh, std::vector<double>& phi, double area, double band);
+
+struct ShapeErrorOptions {
+  /// Sub-triangle size of the integration near the interfaces (length): the exact level set is
+  /// linearised on sub-triangles of about this size. 0: 1/2000 of the bounding box's diagonal.
+  double sample_size = 0.0;
+  int max_subdivision = 64;  ///< sub-triangles per side of a triangle, at most
+};
+
+/// The L1 shape error ∫ |H(φ_h) − H(φ_exact)|, H the indicator of the negative side: the area
+/// of the symmetric difference of the discrete region {φ_h < 0} and the exact one
+/// {exact(x, y) < 0}. Triangles away from both zero sets (|exact| at the centroid above twice
+/// the triangle's size times |∇exact|, and φ_h of one sign) count whole; the others are
+/// subdivided and, on each sub-triangle, both functions are linear (φ_h exactly, `exact`
+/// linearised at the sub-vertices) and the two half-planes clipped.
+double shape_error_l1(const Mesh& mesh, const std::vector<double>& phi, const Expression& exact,
+                      const ShapeErrorOptions& options = {});
+
+}  // namespace aniso

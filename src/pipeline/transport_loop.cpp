@@ -1,0 +1,208 @@
+#include "pipeline/transport_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "adapt/adapt_to_metric.hpp"
+#include "core/error.hpp"
+#include "core/timer.hpp"
+#include "expr/expr.hpp"
+#include "fem/characteristics.hpp"
+#include "fem/level_set.hpp"
+#include "fem/transfer.hpp"
+#include "metric/eigen.hpp"
+#include "metric/interface_metric.hpp"
+#include "metric/intersect.hpp"
+#include "metric/recovery.hpp"
+
+namespace aniso {
+
+namespace {
+
+struct Box {
+  double lo[2], hi[2];
+  double extent() const { return std::max(hi[0] - lo[0], hi[1] - lo[1]); }
+};
+
+Box bounding_box(const Mesh& mesh) {
+  Box b{{mesh.xyz[0], mesh.xyz[1]}, {mesh.xyz[0], mesh.xyz[1]}};
+  for (Index i = 0; i < mesh.n_vertices(); ++i)
+    for (int k = 0; k < 2; ++k) {
+      b.lo[k] = std::min(b.lo[k], mesh.point(i)[k]);
+      b.hi[k] = std::max(b.hi[k], mesh.point(i)[k]);
+    }
+  return b;
+}
+
+/// The interface spec with its defaults resolved for this domain and motion.
+InterfaceSpec resolved(const InterfaceSpec& in, const Mesh& mesh, const TransportSpec& transport) {
+  InterfaceSpec s = in;
+  const Box box = bounding_box(mesh);
+  if (!(s.hmax > 0)) s.hmax = box.extent() / 10;
+  if (!(s.band > 0)) {
+    // the largest speed at the vertices, over the first window: the band must hold the distance
+    // the interface moves before the next re-initialisation or remeshing
+    const VelocityField v(transport.velocity[0], transport.velocity[1]);
+    double speed = 0;
+    for (Index i = 0; i < mesh.n_vertices(); ++i) {
+      const auto w = v.at(mesh.point(i), 0.0);
+      speed = std::max(speed, std::hypot(w[0], w[1]));
+    }
+    const int steps = std::max({1, s.every, transport.reinit_every});
+    s.band = std::max(12 * s.width, 6 * s.width + 2 * speed * steps * transport.dt);
+  }
+  return s;
+}
+
+/// The interface metric of the distance φ with its curvature term, at every vertex.
+std::vector<double> level_set_metric(const Mesh& mesh, const std::vector<double>& phi, const InterfaceSpec& spec) {
+  const RecoveredDerivatives d = recover_derivatives(mesh, phi);
+  const Sym2 m0 = Sym2::identity(1 / (spec.hmax * spec.hmax));
+  const double largest = spec.hmin > 0 ? 1 / (spec.hmin * spec.hmin) : 1e300;
+  InterfaceMetricOptions io;
+  io.width = spec.width;
+  io.layers = spec.layers;
+  std::vector<double> metric(3 * static_cast<size_t>(mesh.n_vertices()));
+  for (Index i = 0; i < mesh.n_vertices(); ++i) {
+    const Vec2 g{{d.gradient[2 * i], d.gradient[2 * i + 1]}};
+    Sym2 m = interface_metric_at<2>(m0, phi[i], g, io);
+    // The curvature term only near the interface: farther out φ has the kinks of a distance (the
+    // medial axis, the cap at the band), whose Hessian says nothing about the interface.
+    if (spec.curvature_error > 0 && std::fabs(phi[i]) < 4 * spec.width) {
+      const Sym2 h = Sym2::load(&d.hessian[3 * static_cast<size_t>(i)]);
+      const Sym2 c = sym_apply(h, [&](double l) {
+        return std::clamp(std::fabs(l) / (8 * spec.curvature_error), m0(0, 0), largest);
+      });
+      m = intersect_metrics(m, c);
+    }
+    m = sym_apply(m, [&](double l) { return std::min(l, largest); });
+    m.store(&metric[3 * static_cast<size_t>(i)]);
+  }
+  return metric;
+}
+
+Mesh adapt_to(const Mesh& mesh, std::vector<double> metric, const InterfaceSpec& spec) {
+  AdaptToMetricOptions ao;
+  ao.hmax = spec.hmax;
+  ao.hmin = spec.hmin;
+  ao.log.verbosity = 0;
+  return std::move(adapt_to_metric<2>(mesh, std::move(metric), "level-set interface metric", ao).mesh);
+}
+
+std::vector<double> phi0_at_vertices(const Mesh& mesh, const Expression& phi0, double band) {
+  std::vector<double> phi(mesh.n_vertices());
+  for (Index i = 0; i < mesh.n_vertices(); ++i) phi[i] = phi0.value(mesh.point(i), 2);
+  redistance(mesh, phi, band);
+  return phi;
+}
+
+void check_specs(const Mesh& mesh, const TransportSpec& t, const InterfaceSpec& s) {
+  if (mesh.dim != 2 || mesh.n_triangles() == 0 || mesh.n_tetrahedra() > 0)
+    throw InputError("transport: works on planar triangle meshes (3D follows the 3D solver)");
+  if (!(t.dt > 0) || !std::isfinite(t.dt)) throw InputError("transport.dt: must be a positive time step");
+  if (!(t.t_end > 0) || !std::isfinite(t.t_end)) throw InputError("transport.t_end: must be a positive time");
+  if (t.t_end / t.dt > 1e6) throw InputError("transport.dt: more than a million steps to t_end");
+  if (t.substeps < 1 || t.substeps > 1000) throw InputError("transport.substeps: expected 1 to 1000");
+  if (t.reinit_every < 0) throw InputError("transport.reinit_every: must be 0 (never) or a number of steps");
+  if (s.every < 0) throw InputError("interface.every: must be 0 (fixed mesh) or a number of steps");
+  if (!(s.width > 0)) throw InputError("interface.width: must be a positive length");
+  if (!(s.layers > 0)) throw InputError("interface.layers: must be positive");
+  if (s.hmax < 0 || s.hmin < 0 || s.curvature_error < 0 || s.band < 0)
+    throw InputError("interface: hmax, hmin, curvature_error and band must not be negative");
+  if (s.hmax > 0 && s.hmin >= s.hmax) throw InputError("interface.hmin: must be below hmax");
+  if (s.initial_cycles < 0 || s.initial_cycles > 50) throw InputError("interface.initial_cycles: expected 0 to 50");
+}
+
+}  // namespace
+
+std::vector<double> transport_window_metric(const Mesh& mesh, const std::vector<double>& phi, double t, double dt,
+                                            const TransportSpec& transport, const InterfaceSpec& interface) {
+  const InterfaceSpec spec = resolved(interface, mesh, transport);
+  const VelocityField v(transport.velocity[0], transport.velocity[1]);
+  const P1Interpolator here(mesh);
+  std::vector<double> window;
+  for (int j = 1; j <= std::max(1, spec.every); ++j) {
+    const std::vector<double> predicted =
+        characteristics_step(here, phi, mesh.xyz, v, t, j * dt, transport.substeps * j);
+    std::vector<double> m = level_set_metric(mesh, predicted, spec);
+    window = window.empty() ? std::move(m) : intersect_metric_fields(2, window, m);
+  }
+  return window;
+}
+
+TransportResult run_transport(const Mesh& start, const TransportSpec& transport, const InterfaceSpec& interface,
+                              const TransportCallbacks& callbacks) {
+  check_specs(start, transport, interface);
+  Stopwatch clock;
+  TransportResult res;
+  const int n_steps = std::max(1, static_cast<int>(std::ceil(transport.t_end / transport.dt - 1e-9)));
+  TransportSpec tr = transport;
+  tr.dt = transport.t_end / n_steps;
+  res.dt = tr.dt;
+  const InterfaceSpec spec = resolved(interface, start, tr);
+  const Expression phi0 = Expression::parse(tr.phi);
+  const VelocityField velocity(tr.velocity[0], tr.velocity[1]);
+
+  Mesh mesh = start;
+  if (spec.every > 0)
+    for (int c = 0; c < spec.initial_cycles; ++c)
+      mesh = adapt_to(mesh, level_set_metric(mesh, phi0_at_vertices(mesh, phi0, spec.band), spec), spec);
+  std::vector<double> phi = phi0_at_vertices(mesh, phi0, spec.band);
+  res.area_start = enclosed_area(mesh, phi);
+
+  auto record = [&](int step, double t, bool remeshed, double shift) {
+    TransportStep s;
+    s.step = step;
+    s.t = t;
+    s.vertices = mesh.n_vertices();
+    s.elements = mesh.n_triangles();
+    s.area = enclosed_area(mesh, phi);
+    s.shift = shift;
+    s.remeshed = remeshed;
+    s.seconds = clock.seconds();
+    res.history.push_back(s);
+    if (callbacks.on_step) callbacks.on_step(s);
+    if (callbacks.on_state) callbacks.on_state(s, mesh, phi);
+  };
+  record(0, 0.0, false, 0.0);
+
+  double vertex_sum = 0;
+  for (int n = 0; n < n_steps; ++n) {
+    const double t = n * tr.dt;
+    const bool remesh = spec.every > 0 && n % spec.every == 0;
+    const P1Interpolator old_mesh(mesh);
+    if (remesh) {
+      Mesh next = adapt_to(mesh, transport_window_metric(mesh, phi, t, tr.dt, tr, spec), spec);
+      phi = characteristics_step(old_mesh, phi, next.xyz, velocity, t, tr.dt, tr.substeps);
+      mesh = std::move(next);  // old_mesh refers to the old storage until here only
+      ++res.remeshes;
+    } else {
+      phi = characteristics_step(old_mesh, phi, mesh.xyz, velocity, t, tr.dt, tr.substeps);
+    }
+    if (tr.reinit_every > 0 && (n + 1) % tr.reinit_every == 0) redistance(mesh, phi, spec.band);
+    const double shift = tr.mass_correction ? shift_to_area(mesh, phi, res.area_start, spec.band) : 0.0;
+    record(n + 1, (n + 1) * tr.dt, remesh, shift);
+    vertex_sum += mesh.n_vertices();
+    res.vertices_max = std::max(res.vertices_max, mesh.n_vertices());
+  }
+  res.steps = n_steps;
+  res.vertices_mean = vertex_sum / n_steps;
+  res.area_end = res.history.back().area;
+  res.area_rel_error = std::fabs(res.area_end - res.area_start) / std::max(res.area_start, 1e-300);
+  if (tr.exact) res.shape_error_l1 = shape_error_l1(mesh, phi, Expression::parse(*tr.exact));
+  res.mesh = std::move(mesh);
+  res.phi = std::move(phi);
+  res.seconds = clock.seconds();
+  return res;
+}
+
+std::string transport_step_line(const TransportStep& s, double area_start) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "step %5d  t %-9.4g %7d vertices %7d triangles  area %.6g (%+.2e)%s  %.1fs", s.step,
+                s.t, s.vertices, s.elements, s.area, area_start > 0 ? s.area / area_start - 1 : 0.0,
+                s.remeshed ? "  remeshed" : "", s.seconds);
+  return buf;
+}
+
+}  // namespace aniso

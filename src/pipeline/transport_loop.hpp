@@ -1,0 +1,97 @@
+#pragma once
+/// Level-set transport with interface-adapted meshes: `aniso solve` on a problem file with a
+/// "transport" section (issue 16; docs/problems.md).
+///
+/// The level set φ (negative inside) is carried by a velocity field v(x, y, t) by
+/// characteristics (fem/characteristics.hpp), re-initialised to a signed distance every few
+/// steps (fem/level_set.hpp), and the mesh follows the interface:
+///
+///   start: the initial mesh adapted `initial_cycles` times to the interface metric of φ₀;
+///   every `every` steps (the remeshing step n):
+///     1. predict φ at t + j·dt, j = 1..every, on the current mesh (one characteristics read each);
+///     2. the window metric: the intersection over j of the interface metric of Coupez
+///        (metric/interface_metric.hpp: P layers across the width 4ε, background size hmax)
+///        with a curvature term, |∇²φ|/(8 e) in the band, so that the P1 interpolation error
+///        of φ stays about e along curved parts and at corners, where the interface metric alone
+///        leaves the tangential size at hmax;
+///     3. the engine adapts the current mesh to it (the interface cannot leave its refined band
+///        before the next remeshing);
+///     4. φ at t + dt on the new mesh straight from the old one: the new vertices' feet are
+///        located in the old mesh — the transfer and the transport step are one interpolation;
+///   other steps: a characteristics step on the same mesh;
+///   after each step: re-initialisation (every `reinit_every` steps), then the mass correction
+///   (a uniform shift of φ restoring the initial enclosed area, when `mass_correction`).
+///
+/// The shape error at the end is ∫|H(φ_h) − H(φ_exact)| when the exact final level set is given.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mesh/mesh.hpp"
+
+namespace aniso {
+
+struct TransportSpec {
+  std::string phi;               ///< φ₀, an expression of x, y (negative inside)
+  std::string velocity[2];       ///< v, expressions of x, y, t
+  double dt = 0, t_end = 0;      ///< time step (rounded so that whole steps reach t_end), final time
+  int substeps = 4;              ///< RK4 steps per characteristic foot
+  int reinit_every = 1;          ///< steps between re-initialisations (0: never)
+  bool mass_correction = true;   ///< restore the initial area after each step
+  std::optional<std::string> exact;  ///< φ at t_end, for the shape error
+};
+
+struct InterfaceSpec {
+  int every = 1;           ///< steps between remeshings (0: the mesh stays fixed)
+  double width = 0;        ///< ε (length): half width of the smoothed Heaviside
+  double layers = 4;       ///< P: elements across the layer 4ε
+  double hmax = 0;         ///< background size (0: a tenth of the domain's extent)
+  double hmin = 0;         ///< smallest size (0: none)
+  double curvature_error = 0;  ///< e (length) of the curvature term (0: none)
+  double band = 0;         ///< re-initialisation band (length; 0: 12 ε + the distance moved over `every` steps)
+  int initial_cycles = 4;  ///< adaptations to φ₀ before the first step
+};
+
+struct TransportStep {
+  int step = 0;            ///< 0: the initial state
+  double t = 0;
+  Index vertices = 0, elements = 0;
+  double area = 0;         ///< of {φ < 0}
+  double shift = 0;        ///< the mass correction's shift this step
+  bool remeshed = false;
+  double seconds = 0;      ///< wall time since the start
+};
+
+struct TransportResult {
+  Mesh mesh;
+  std::vector<double> phi;
+  std::vector<TransportStep> history;  ///< the initial state, then one per step
+  double area_start = 0, area_end = 0, area_rel_error = 0;
+  double shape_error_l1 = -1;          ///< −1 without an exact final level set
+  double vertices_mean = 0;            ///< over the steps' meshes (the initial one excluded)
+  Index vertices_max = 0;
+  int steps = 0, remeshes = 0;
+  double dt = 0;                       ///< the step used
+  double seconds = 0;
+};
+
+struct TransportCallbacks {
+  std::function<void(const TransportStep&)> on_step;
+  /// Called with the mesh and φ after each step (and the initial state, step 0).
+  std::function<void(const TransportStep&, const Mesh&, const std::vector<double>&)> on_state;
+};
+
+/// Runs the transport on the planar triangle mesh `start`. Throws InputError for bad
+/// specifications (named by their keys), or a mesh that is not planar.
+TransportResult run_transport(const Mesh& start, const TransportSpec& transport, const InterfaceSpec& interface,
+                              const TransportCallbacks& callbacks = {});
+
+/// The window metric of step 2 above for the level set φ on `mesh` at t (n_vertices * 3).
+std::vector<double> transport_window_metric(const Mesh& mesh, const std::vector<double>& phi, double t, double dt,
+                                            const TransportSpec& transport, const InterfaceSpec& interface);
+
+/// One human-readable line of a step's stats.
+std::string transport_step_line(const TransportStep& s, double area_start);
+
+}  // namespace aniso

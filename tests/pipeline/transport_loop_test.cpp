@@ -1,0 +1,105 @@
+// The level-set transport loop (pipeline/transport_loop.hpp): valid meshes at every step, the
+// interface followed (shape error against the exact translated disc), adaptation beating a fixed
+// mesh of as many vertices, the mass correction's effect, and bad specifications refused.
+#include "pipeline/transport_loop.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "mesh/check.hpp"
+#include "mesh/generate.hpp"
+
+namespace aniso {
+namespace {
+
+/// A disc of radius 0.2 carried from x = 0.3 to x = 0.7 by v = (0.5, 0.1 cos(πt)).
+TransportSpec translated_disc() {
+  TransportSpec t;
+  t.phi = "sqrt((x-0.3)^2+(y-0.5)^2)-0.2";
+  t.velocity[0] = "0.5";
+  t.velocity[1] = "0.1*cos(pi*t)";
+  t.dt = 0.1;
+  t.t_end = 0.8;
+  // y moves by ∫0^0.8 0.1 cos(πt) dt = 0.1 sin(0.8π)/π
+  t.exact = "sqrt((x-0.7)^2+(y-0.5-0.1*sin(0.8*pi)/pi)^2)-0.2";
+  return t;
+}
+
+InterfaceSpec thin_layer() {
+  InterfaceSpec s;
+  s.width = 0.005;
+  s.layers = 4;
+  s.hmax = 0.1;
+  s.curvature_error = 2e-5;
+  s.initial_cycles = 3;
+  return s;
+}
+
+TEST(TransportLoop, FollowsATranslatedDiscWithValidMeshesAtEveryStep) {
+  TransportCallbacks cb;
+  int states = 0;
+  cb.on_state = [&](const TransportStep& s, const Mesh& mesh, const std::vector<double>& phi) {
+    ASSERT_TRUE(check_mesh(mesh).ok()) << "step " << s.step << ": " << check_mesh(mesh).summary();
+    ASSERT_EQ(phi.size(), static_cast<size_t>(mesh.n_vertices()));
+    for (double f : phi) ASSERT_TRUE(std::isfinite(f)) << "step " << s.step;
+    ++states;
+  };
+  const TransportResult r = run_transport(square_grid(10, 10), translated_disc(), thin_layer(), cb);
+  EXPECT_EQ(states, 9);  // the initial state and 8 steps
+  EXPECT_EQ(r.steps, 8);
+  EXPECT_EQ(r.remeshes, 8);
+  EXPECT_NEAR(r.area_start, M_PI * 0.04, 1e-3);
+  EXPECT_LT(r.area_rel_error, 1e-10);  // the mass correction's doing
+  // the L1 error of a shift by δ is about 4Rδ: 1e-4 is a shift of 1.2e-4, a fortieth of a layer
+  EXPECT_GT(r.shape_error_l1, 0.0);
+  EXPECT_LT(r.shape_error_l1, 1e-4);  // measured 2.3e-5
+  EXPECT_GT(r.vertices_mean, 100);
+  EXPECT_LT(r.vertices_mean, 5000);
+  EXPECT_EQ(r.history.size(), 9u);
+}
+
+TEST(TransportLoop, AdaptationBeatsAFixedMeshOfAsManyVertices) {
+  const TransportResult adapted = run_transport(square_grid(10, 10), translated_disc(), thin_layer());
+  // a uniform grid with at least the adapted run's mean vertex count, the same steps
+  const int n = static_cast<int>(std::ceil(std::sqrt(adapted.vertices_mean))) - 1;
+  InterfaceSpec fixed = thin_layer();
+  fixed.every = 0;
+  const TransportResult uniform = run_transport(square_grid(n, n), translated_disc(), fixed);
+  EXPECT_GE(uniform.vertices_mean, adapted.vertices_mean * 0.95);
+  EXPECT_EQ(uniform.remeshes, 0);
+  EXPECT_GT(uniform.shape_error_l1, 5 * adapted.shape_error_l1)  // measured 58x
+      << "uniform " << uniform.shape_error_l1 << " adapted " << adapted.shape_error_l1;
+}
+
+TEST(TransportLoop, WithoutTheMassCorrectionTheAreaDrifts) {
+  TransportSpec t = translated_disc();
+  t.mass_correction = false;
+  InterfaceSpec fixed = thin_layer();
+  fixed.every = 0;
+  const TransportResult r = run_transport(square_grid(30, 30), t, fixed);
+  EXPECT_GT(r.area_rel_error, 1e-4);  // the interpolations' drift is visible
+  EXPECT_LT(r.area_rel_error, 0.2);  // 6.7% on this 30x30 grid
+  for (const TransportStep& s : r.history) EXPECT_EQ(s.shift, 0.0);
+}
+
+TEST(TransportLoop, RefusesBadSpecifications) {
+  const Mesh m = square_grid(4, 4);
+  TransportSpec t = translated_disc();
+  t.dt = 0;
+  EXPECT_THROW(run_transport(m, t, thin_layer()), InputError);
+  t = translated_disc();
+  t.t_end = -1;
+  EXPECT_THROW(run_transport(m, t, thin_layer()), InputError);
+  InterfaceSpec s = thin_layer();
+  s.width = 0;
+  EXPECT_THROW(run_transport(m, translated_disc(), s), InputError);
+  s = thin_layer();
+  s.hmin = 1;
+  EXPECT_THROW(run_transport(m, translated_disc(), s), InputError);
+  EXPECT_THROW(run_transport(cube_grid(2, 2, 2), translated_disc(), thin_layer()), InputError);
+}
+
+}  // namespace
+}  // namespace aniso
