@@ -20,6 +20,8 @@ struct SolveArgs {
   double target = 0;
   int cycles = -1;
   bool json = false;
+  bool moving_nodes = false;
+  int remesh_every = -1;
   int verbose = 1;
 };
 
@@ -65,6 +67,9 @@ nlohmann::json transport_report(const ProblemFile& pf, const TransportResult& r)
   j["steps"] = r.steps;
   j["dt"] = r.dt;
   j["remeshes"] = r.remeshes;
+  j["moving_nodes"] = pf.interface.moving_nodes;
+  j["moves"] = r.moves;
+  j["fallbacks"] = r.fallbacks;
   j["vertices_mean"] = r.vertices_mean;
   j["vertices_max"] = r.vertices_max;
   j["vertices"] = r.mesh.n_vertices();
@@ -90,13 +95,13 @@ int run_transport_problem(const SolveArgs& a, const ProblemFile& pf) {
                 a.problem.c_str(), pf.name.c_str(), pf.transport->t_end, pf.transport->dt, pf.interface.every);
   OutputBatch batch;
   std::string pvd = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
-  std::string csv = "step,t,vertices,elements,area,shift,remeshed,seconds\n";
+  std::string csv = "step,t,vertices,elements,area,shift,remeshed,moved,seconds\n";
   TransportCallbacks cb;
   const int last_step = static_cast<int>(std::ceil(pf.transport->t_end / pf.transport->dt - 1e-9));
   cb.on_step = [&](const TransportStep& s) {
     char line[200];
-    std::snprintf(line, sizeof line, "%d,%.10g,%d,%d,%.10g,%.6g,%d,%.3f\n", s.step, s.t, s.vertices, s.elements, s.area,
-                  s.shift, s.remeshed ? 1 : 0, s.seconds);
+    std::snprintf(line, sizeof line, "%d,%.10g,%d,%d,%.10g,%.6g,%d,%d,%.3f\n", s.step, s.t, s.vertices, s.elements, s.area,
+                  s.shift, s.remeshed ? 1 : 0, s.moved ? 1 : 0, s.seconds);
     csv += line;
   };
   double area_start = 0;
@@ -145,7 +150,11 @@ int run_transport_problem(const SolveArgs& a, const ProblemFile& pf) {
 
 int run_solve(const SolveArgs& a) {
   ProblemFile pf = read_problem_file(a.problem);
-  if (pf.transport) return run_transport_problem(a, pf);
+  if (pf.transport) {
+    if (a.moving_nodes) pf.interface.moving_nodes = true;
+    if (a.remesh_every >= 0) pf.interface.every = a.remesh_every;
+    return run_transport_problem(a, pf);
+  }
   if (a.target > 0) pf.loop.target = a.target;
   if (a.cycles >= 0) pf.loop.cycles = a.cycles;
   if (a.method == "metric") pf.loop.method = AdaptMethod::kMetric;
@@ -215,6 +224,9 @@ Command add_solve(CLI::App& root) {
   app->add_option("--method", args->method, "override the problem's method: metric or hde")
       ->check(CLI::IsMember({"metric", "hde"}));
   app->add_flag("--json", args->json, "print the report as one JSON object");
+  app->add_flag("--moving-nodes", args->moving_nodes,
+                "transport: between remeshings, move the vertices with the flow instead of interpolating");
+  app->add_option("--remesh-every", args->remesh_every, "transport: override interface.every (steps between remeshings; 0: fixed mesh)");
   app->add_option("-v,--verbose", args->verbose, "verbosity: -1 silent, 0 warnings and errors only, 1 summary (default), 2 detail");
   return {app, [args] { return run_solve(*args); }};
 }

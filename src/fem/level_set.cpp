@@ -119,18 +119,14 @@ std::vector<double> zero_segments(const Mesh& mesh, const std::vector<double>& p
   return segments;
 }
 
-Index redistance(const Mesh& mesh, std::vector<double>& phi, double band) {
-  check_size(mesh, phi, "redistance");
-  if (!(band > 0) || !std::isfinite(band)) throw InputError("", 0, "redistance: the band must be a positive length");
-  const std::vector<double> seg = zero_segments(mesh, phi);
+std::vector<double> distances_to_segments(const Mesh& mesh, const std::vector<double>& seg, double cap) {
+  if (!(cap > 0) || !std::isfinite(cap)) throw InputError("", 0, "distances_to_segments: the cap must be a positive length");
   const size_t n_seg = seg.size() / 4;
   const Index nv = mesh.n_vertices();
-  if (n_seg == 0) {  // no interface: every vertex is farther than any band from it
-    for (Index i = 0; i < nv; ++i) phi[i] = phi[i] < 0 ? -band : band;
-    return 0;
-  }
-  // Bucket grid over the segments' box grown by the band, cells about a band wide (at most 512
-  // per side): a vertex within the band of a segment finds it in its 3×3 block of cells.
+  std::vector<double> distance(nv, cap);
+  if (n_seg == 0) return distance;
+  // Bucket grid over the segments' box grown by the cap, cells about a cap wide (at most 512
+  // per side): a vertex within the cap of a segment finds it in its 3×3 block of cells.
   double lo[2] = {seg[0], seg[1]}, hi[2] = {seg[0], seg[1]};
   for (size_t s = 0; s < n_seg; ++s)
     for (int e = 0; e < 2; ++e)
@@ -141,9 +137,9 @@ Index redistance(const Mesh& mesh, std::vector<double>& phi, double band) {
   int cells[2];
   double cell[2];
   for (int k = 0; k < 2; ++k) {
-    lo[k] -= band;
-    hi[k] += band;
-    cells[k] = static_cast<int>(std::clamp(std::ceil((hi[k] - lo[k]) / band), 1.0, 512.0));
+    lo[k] -= cap;
+    hi[k] += cap;
+    cells[k] = static_cast<int>(std::clamp(std::ceil((hi[k] - lo[k]) / cap), 1.0, 512.0));
     cell[k] = (hi[k] - lo[k]) / cells[k];
   }
   auto cell_of = [&](double x, int k) {
@@ -163,22 +159,31 @@ Index redistance(const Mesh& mesh, std::vector<double>& phi, double band) {
     std::vector<Index> fill(start.begin(), start.end() - 1);
     for (size_t s = 0; s < n_seg; ++s) for_cells(s, [&](size_t c) { items[fill[c]++] = static_cast<Index>(s); });
   }
-  const int reach[2] = {static_cast<int>(std::ceil(band / cell[0])), static_cast<int>(std::ceil(band / cell[1]))};
+  const int reach[2] = {static_cast<int>(std::ceil(cap / cell[0])), static_cast<int>(std::ceil(cap / cell[1]))};
   for (Index i = 0; i < nv; ++i) {
     const double* p = mesh.point(i);
-    double best2 = band * band;
+    double best2 = cap * cap;
     if (p[0] >= lo[0] && p[0] <= hi[0] && p[1] >= lo[1] && p[1] <= hi[1]) {
       const int ci = cell_of(p[0], 0), cj = cell_of(p[1], 1);
       for (int j = std::max(0, cj - reach[1]); j <= std::min(cells[1] - 1, cj + reach[1]); ++j)
         for (int k = std::max(0, ci - reach[0]); k <= std::min(cells[0] - 1, ci + reach[0]); ++k) {
           const size_t c = static_cast<size_t>(j) * cells[0] + k;
-          for (Index m = start[c]; m < start[c + 1]; ++m) best2 = std::min(best2, segment_distance2(&seg[4 * static_cast<size_t>(items[m])], p));
+          for (Index m = start[c]; m < start[c + 1]; ++m)
+            best2 = std::min(best2, segment_distance2(&seg[4 * static_cast<size_t>(items[m])], p));
         }
     }
-    const double d = std::sqrt(best2);
-    phi[i] = phi[i] < 0 ? -d : d;
+    distance[i] = std::sqrt(best2);
   }
-  return static_cast<Index>(n_seg);
+  return distance;
+}
+
+Index redistance(const Mesh& mesh, std::vector<double>& phi, double band) {
+  check_size(mesh, phi, "redistance");
+  if (!(band > 0) || !std::isfinite(band)) throw InputError("", 0, "redistance: the band must be a positive length");
+  const std::vector<double> seg = zero_segments(mesh, phi);
+  const std::vector<double> d = distances_to_segments(mesh, seg, band);
+  for (Index i = 0; i < mesh.n_vertices(); ++i) phi[i] = phi[i] < 0 ? -d[i] : d[i];
+  return static_cast<Index>(seg.size() / 4);
 }
 
 double shift_to_area(const Mesh& mesh, std::vector<double>& phi, double area, double band) {

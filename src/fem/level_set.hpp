@@ -23,6 +23,11 @@ double enclosed_area(const Mesh& mesh, const std::vector<double>& phi);
 /// The zero set of φ: one segment (x0, y0, x1, y1) per cut triangle, stride 4.
 std::vector<double> zero_segments(const Mesh& mesh, const std::vector<double>& phi);
 
+/// The distance from every vertex of `mesh` to the nearest of the segments (x0, y0, x1, y1;
+/// stride 4), capped at `cap` (every vertex farther gets cap), by a bucket grid of cap-wide cells.
+/// Throws InputError for cap ≤ 0.
+std::vector<double> distances_to_segments(const Mesh& mesh, const std::vector<double>& segments, double cap);
+
 /// Re-initialisation: φ replaced by the signed distance to its own zero set (the segments of
 /// zero_segments), capped at ±band (|φ| beyond band carries no information the interface metric
 /// or the transport needs, and the cap keeps the search local). The sign of every vertex is kept.

@@ -206,9 +206,13 @@ TransportSpec read_transport(const Reader& r, const json& j) {
 
 InterfaceSpec read_interface(const Reader& r, const json& j) {
   if (!j.is_object()) r.fail("interface", "expected an object");
-  r.only_keys(j, "interface", {"every", "width", "layers", "hmax", "hmin", "curvature_error", "band", "initial_cycles"});
+  r.only_keys(j, "interface", {"every", "width", "layers", "hmax", "hmin", "curvature_error", "band", "initial_cycles", "moving_nodes"});
   InterfaceSpec s;
   if (!j.contains("width")) r.fail("interface.width", "missing (the interface layer's half width, a length)");
+  if (j.contains("moving_nodes")) {
+    if (!j["moving_nodes"].is_boolean()) r.fail("interface.moving_nodes", "expected true or false");
+    s.moving_nodes = j["moving_nodes"].get<bool>();
+  }
   if (j.contains("every")) s.every = r.integer(j["every"], "interface.every", 0, 1e6);
   if (j.contains("initial_cycles")) s.initial_cycles = r.integer(j["initial_cycles"], "interface.initial_cycles", 0, 50);
   const std::pair<const char*, double*> numbers[] = {{"width", &s.width}, {"layers", &s.layers}, {"hmax", &s.hmax},

@@ -23,7 +23,8 @@
 ///                 "t_end": 628, "substeps": 4, "reinit_every": 1, "mass_correction": true,
 ///                 "exact": "..."},                 // φ at t_end, optional
 ///   "interface": {"every": 1, "width": 0.5, "layers": 4, "hmax": 5, "hmin": 0,
-///                 "curvature_error": 0.002, "band": 0, "initial_cycles": 4},
+///                 "curvature_error": 0.002, "band": 0, "initial_cycles": 4,
+///                 "moving_nodes": false},
 ///   "output": {"save_every": 10}
 ///
 /// Unknown keys are errors (a misspelt key would otherwise silently do nothing).

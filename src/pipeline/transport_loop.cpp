@@ -6,6 +6,7 @@
 
 #include "adapt/adapt_to_metric.hpp"
 #include "core/error.hpp"
+#include "core/predicates.hpp"
 #include "core/timer.hpp"
 #include "expr/expr.hpp"
 #include "fem/characteristics.hpp"
@@ -35,20 +36,26 @@ Box bounding_box(const Mesh& mesh) {
   return b;
 }
 
+/// The largest speed at the vertices at time t.
+double largest_speed(const Mesh& mesh, const TransportSpec& transport, double t) {
+  const VelocityField v(transport.velocity[0], transport.velocity[1]);
+  double speed = 0;
+  for (Index i = 0; i < mesh.n_vertices(); ++i) {
+    const auto w = v.at(mesh.point(i), t);
+    speed = std::max(speed, std::hypot(w[0], w[1]));
+  }
+  return speed;
+}
+
 /// The interface spec with its defaults resolved for this domain and motion.
 InterfaceSpec resolved(const InterfaceSpec& in, const Mesh& mesh, const TransportSpec& transport) {
   InterfaceSpec s = in;
   const Box box = bounding_box(mesh);
   if (!(s.hmax > 0)) s.hmax = box.extent() / 10;
   if (!(s.band > 0)) {
-    // the largest speed at the vertices, over the first window: the band must hold the distance
-    // the interface moves before the next re-initialisation or remeshing
-    const VelocityField v(transport.velocity[0], transport.velocity[1]);
-    double speed = 0;
-    for (Index i = 0; i < mesh.n_vertices(); ++i) {
-      const auto w = v.at(mesh.point(i), 0.0);
-      speed = std::max(speed, std::hypot(w[0], w[1]));
-    }
+    // the band must hold the distance the interface moves before the next re-initialisation or
+    // remeshing (at the largest speed at the start)
+    const double speed = largest_speed(mesh, transport, 0.0);
     const int steps = std::max({1, s.every, transport.reinit_every});
     s.band = std::max(12 * s.width, 6 * s.width + 2 * speed * steps * transport.dt);
   }
@@ -97,6 +104,65 @@ std::vector<double> phi0_at_vertices(const Mesh& mesh, const Expression& phi0, d
   return phi;
 }
 
+/// The moving-node step: vertices follow the flow from t to t + dt and keep their values (φ is
+/// constant along trajectories: no interpolation); vertices on boundary edges stay and read φ by
+/// characteristics. First every other vertex moves; when that would invert a triangle (a flow
+/// that slides along a wall shears the first row of triangles there), the move is faded: whole
+/// within `full` of the interface, fading linearly to nothing over `fade` beyond it and within
+/// `fade` of the walls, so that the elements of the fade take up the shear; a vertex that moved
+/// part of the way reads φ by characteristics from the mesh as it was. False (nothing changed)
+/// when that inverts a triangle too, or when the fade would reach a vertex within `full` of the
+/// interface (an interface near a wall).
+bool move_with_flow(Mesh& mesh, std::vector<double>& phi, const VelocityField& velocity, double t, double dt,
+                    int substeps, double full, double fade) {
+  std::vector<double> walls;
+  for (Index e = 0; e < mesh.n_edges(); ++e)
+    for (int k = 0; k < 2; ++k)
+      walls.insert(walls.end(), {mesh.point(mesh.edges[2 * e + k])[0], mesh.point(mesh.edges[2 * e + k])[1]});
+  std::vector<double> moved_to(mesh.xyz.size());
+  for (Index i = 0; i < mesh.n_vertices(); ++i) {
+    const auto x = velocity.foot(mesh.point(i), t, -dt, substeps);  // forward: a negative step back
+    moved_to[2 * i] = x[0];
+    moved_to[2 * i + 1] = x[1];
+  }
+  std::vector<char> on_wall(mesh.n_vertices(), 0);
+  for (Index v : mesh.edges) on_wall[v] = 1;
+  for (bool faded : {false, true}) {
+    const std::vector<double> wall_distance = faded ? distances_to_segments(mesh, walls, fade) : std::vector<double>();
+    std::vector<double> xyz = mesh.xyz, read_points;
+    std::vector<Index> read_vertices;
+    for (Index i = 0; i < mesh.n_vertices(); ++i) {
+      double weight = on_wall[i] ? 0.0 : 1.0;
+      if (faded)
+        weight = std::min({weight, std::max(0.0, 1 - (std::fabs(phi[i]) - full) / fade), wall_distance[i] / fade});
+      // the interface's own zone moves whole or not at all: a band that lags behind the interface
+      // loses it (a rotation faded so, with the fade wider than the domain, had 30x the L1 error)
+      if (faded && weight < 1 && std::fabs(phi[i]) <= full) {
+        read_vertices.clear();
+        xyz.clear();
+        break;
+      }
+      for (int k = 0; k < 2; ++k) xyz[2 * i + k] += weight * (moved_to[2 * i + k] - xyz[2 * i + k]);
+      if (weight < 1) {
+        read_vertices.push_back(i);
+        read_points.insert(read_points.end(), {xyz[2 * i], xyz[2 * i + 1]});
+      }
+    }
+    bool valid = !xyz.empty();
+    for (Index c = 0; c < mesh.n_triangles() && valid; ++c) {
+      const Index* v = &mesh.triangles[3 * static_cast<size_t>(c)];
+      valid = orient2d(&xyz[2 * v[0]], &xyz[2 * v[1]], &xyz[2 * v[2]]) > 0;
+    }
+    if (!valid) continue;
+    const std::vector<double> read =
+        characteristics_step(P1Interpolator(mesh), phi, read_points, velocity, t, dt, substeps);
+    for (size_t k = 0; k < read_vertices.size(); ++k) phi[read_vertices[k]] = read[k];
+    mesh.xyz = std::move(xyz);
+    return true;
+  }
+  return false;
+}
+
 void check_specs(const Mesh& mesh, const TransportSpec& t, const InterfaceSpec& s) {
   if (mesh.dim != 2 || mesh.n_triangles() == 0 || mesh.n_tetrahedra() > 0)
     throw InputError("transport: works on planar triangle meshes (3D follows the 3D solver)");
@@ -122,7 +188,9 @@ std::vector<double> transport_window_metric(const Mesh& mesh, const std::vector<
   const VelocityField v(transport.velocity[0], transport.velocity[1]);
   const P1Interpolator here(mesh);
   std::vector<double> window;
-  for (int j = 1; j <= std::max(1, spec.every); ++j) {
+  // with moving nodes the refined band travels with the interface: one step ahead is enough
+  const int ahead = spec.moving_nodes ? 1 : std::max(1, spec.every);
+  for (int j = 1; j <= ahead; ++j) {
     const std::vector<double> predicted =
         characteristics_step(here, phi, mesh.xyz, v, t, j * dt, transport.substeps * j);
     std::vector<double> m = level_set_metric(mesh, predicted, spec);
@@ -151,7 +219,7 @@ TransportResult run_transport(const Mesh& start, const TransportSpec& transport,
   std::vector<double> phi = phi0_at_vertices(mesh, phi0, spec.band);
   res.area_start = enclosed_area(mesh, phi);
 
-  auto record = [&](int step, double t, bool remeshed, double shift) {
+  auto record = [&](int step, double t, bool remeshed, bool moved, double shift) {
     TransportStep s;
     s.step = step;
     s.t = t;
@@ -160,29 +228,41 @@ TransportResult run_transport(const Mesh& start, const TransportSpec& transport,
     s.area = enclosed_area(mesh, phi);
     s.shift = shift;
     s.remeshed = remeshed;
+    s.moved = moved;
     s.seconds = clock.seconds();
     res.history.push_back(s);
     if (callbacks.on_step) callbacks.on_step(s);
     if (callbacks.on_state) callbacks.on_state(s, mesh, phi);
   };
-  record(0, 0.0, false, 0.0);
+  record(0, 0.0, false, false, 0.0);
 
+  // moving nodes, faded: over twice the distance moved in a window, at the start's largest speed
+  const double fade = std::max(8 * spec.width, 2 * largest_speed(mesh, tr, 0.0) * std::max(1, spec.every) * tr.dt);
   double vertex_sum = 0;
   for (int n = 0; n < n_steps; ++n) {
     const double t = n * tr.dt;
-    const bool remesh = spec.every > 0 && n % spec.every == 0;
-    const P1Interpolator old_mesh(mesh);
+    bool remesh = spec.every > 0 && n % spec.every == 0;
+    bool moved = false;
+    if (!remesh && spec.moving_nodes) {
+      moved = move_with_flow(mesh, phi, velocity, t, tr.dt, tr.substeps, 8 * spec.width, fade);
+      res.moves += moved;
+      if (!moved) {
+        ++res.fallbacks;
+        remesh = true;
+      }
+    }
     if (remesh) {
+      const P1Interpolator old_mesh(mesh);
       Mesh next = adapt_to(mesh, transport_window_metric(mesh, phi, t, tr.dt, tr, spec), spec);
       phi = characteristics_step(old_mesh, phi, next.xyz, velocity, t, tr.dt, tr.substeps);
       mesh = std::move(next);  // old_mesh refers to the old storage until here only
       ++res.remeshes;
-    } else {
-      phi = characteristics_step(old_mesh, phi, mesh.xyz, velocity, t, tr.dt, tr.substeps);
+    } else if (!moved) {
+      phi = characteristics_step(P1Interpolator(mesh), phi, mesh.xyz, velocity, t, tr.dt, tr.substeps);
     }
     if (tr.reinit_every > 0 && (n + 1) % tr.reinit_every == 0) redistance(mesh, phi, spec.band);
     const double shift = tr.mass_correction ? shift_to_area(mesh, phi, res.area_start, spec.band) : 0.0;
-    record(n + 1, (n + 1) * tr.dt, remesh, shift);
+    record(n + 1, (n + 1) * tr.dt, remesh, moved, shift);
     vertex_sum += mesh.n_vertices();
     res.vertices_max = std::max(res.vertices_max, mesh.n_vertices());
   }
@@ -201,7 +281,7 @@ std::string transport_step_line(const TransportStep& s, double area_start) {
   char buf[200];
   std::snprintf(buf, sizeof buf, "step %5d  t %-9.4g %7d vertices %7d triangles  area %.6g (%+.2e)%s  %.1fs", s.step,
                 s.t, s.vertices, s.elements, s.area, area_start > 0 ? s.area / area_start - 1 : 0.0,
-                s.remeshed ? "  remeshed" : "", s.seconds);
+                s.remeshed ? "  remeshed" : s.moved ? "  moved" : "", s.seconds);
   return buf;
 }
 

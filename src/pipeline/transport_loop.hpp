@@ -18,7 +18,11 @@
 ///        before the next remeshing);
 ///     4. φ at t + dt on the new mesh straight from the old one: the new vertices' feet are
 ///        located in the old mesh — the transfer and the transport step are one interpolation;
-///   other steps: a characteristics step on the same mesh;
+///   other steps: a characteristics step on the same mesh — or, with `moving_nodes`, the vertices
+///     near the interface moved along the flow (forward RK4 trajectories) keeping their values,
+///     which is the transport itself without an interpolation, the move fading out away from the
+///     interface and near the walls (move_with_flow in the .cpp); when a moved triangle would
+///     invert, the step remeshes instead;
 ///   after each step: re-initialisation (every `reinit_every` steps), then the mass correction
 ///   (a uniform shift of φ restoring the initial enclosed area, when `mass_correction`).
 ///
@@ -51,6 +55,10 @@ struct InterfaceSpec {
   double curvature_error = 0;  ///< e (length) of the curvature term (0: none)
   double band = 0;         ///< re-initialisation band (length; 0: 12 ε + the distance moved over `every` steps)
   int initial_cycles = 4;  ///< adaptations to φ₀ before the first step
+  /// Between remeshings the vertices move with the flow instead of staying (`--moving-nodes`);
+  /// the remeshing then targets the interface one step ahead only, as the refined band travels
+  /// with the interface afterwards.
+  bool moving_nodes = false;
 };
 
 struct TransportStep {
@@ -60,6 +68,7 @@ struct TransportStep {
   double area = 0;         ///< of {φ < 0}
   double shift = 0;        ///< the mass correction's shift this step
   bool remeshed = false;
+  bool moved = false;      ///< the vertices moved with the flow (moving_nodes)
   double seconds = 0;      ///< wall time since the start
 };
 
@@ -72,6 +81,8 @@ struct TransportResult {
   double vertices_mean = 0;            ///< over the steps' meshes (the initial one excluded)
   Index vertices_max = 0;
   int steps = 0, remeshes = 0;
+  int moves = 0;      ///< steps whose vertices moved with the flow
+  int fallbacks = 0;  ///< moves refused (a triangle would invert) and remeshed instead
   double dt = 0;                       ///< the step used
   double seconds = 0;
 };

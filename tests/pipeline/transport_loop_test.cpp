@@ -84,6 +84,58 @@ TEST(TransportLoop, WithoutTheMassCorrectionTheAreaDrifts) {
   for (const TransportStep& s : r.history) EXPECT_EQ(s.shift, 0.0);
 }
 
+TEST(TransportLoop, MovingNodesKeepEveryMeshValidAndTheInterfaceAsWellFollowed) {
+  // the single vortex, short and coarse: stretched and brought back
+  TransportSpec t;
+  t.phi = "sqrt((x-0.5)^2+(y-0.75)^2)-0.15";
+  t.velocity[0] = "-sin(pi*x)^2*sin(2*pi*y)*cos(pi*t)";
+  t.velocity[1] = "sin(pi*y)^2*sin(2*pi*x)*cos(pi*t)";
+  t.dt = 0.05;
+  t.t_end = 1;
+  t.exact = t.phi;
+  t.mass_correction = false;
+  t.reinit_every = 5;
+  InterfaceSpec s = thin_layer();
+  s.every = 5;
+  const TransportResult remeshed = run_transport(square_grid(10, 10), t, s);
+  s.moving_nodes = true;
+  TransportCallbacks cb;
+  cb.on_state = [&](const TransportStep& st, const Mesh& mesh, const std::vector<double>&) {
+    ASSERT_TRUE(check_mesh(mesh).ok()) << "step " << st.step << ": " << check_mesh(mesh).summary();
+  };
+  const TransportResult moved = run_transport(square_grid(10, 10), t, s, cb);
+  EXPECT_EQ(moved.remeshes + moved.moves, moved.steps);
+  EXPECT_GE(moved.moves, 12);  // of 16 steps between remeshings
+  EXPECT_EQ(moved.remeshes, 4 + moved.fallbacks);
+  EXPECT_LE(moved.area_rel_error, 2 * remeshed.area_rel_error)
+      << "moved " << moved.area_rel_error << " remeshed " << remeshed.area_rel_error << " moves " << moved.moves << " fallbacks " << moved.fallbacks;
+  EXPECT_LE(moved.shape_error_l1, 2 * remeshed.shape_error_l1)
+      << "moved " << moved.shape_error_l1 << " remeshed " << remeshed.shape_error_l1;
+}
+
+TEST(TransportLoop, MovingNodesFallBackToRemeshingWhenAMoveWouldInvert) {
+  // half a turn in 10 steps about the centre, remeshing every 5: the fade is wider than the
+  // domain, the walls' rows shear past inversion, and the steps remesh instead
+  TransportSpec t;
+  t.phi = "sqrt((x-0.5)^2+(y-0.75)^2)-0.15";
+  t.velocity[0] = "-2*pi*(y-0.5)";
+  t.velocity[1] = "2*pi*(x-0.5)";
+  t.dt = 0.05;
+  t.t_end = 0.5;
+  t.exact = "sqrt((x-0.5)^2+(y-0.25)^2)-0.15";
+  InterfaceSpec s = thin_layer();
+  s.every = 5;
+  s.moving_nodes = true;
+  TransportCallbacks cb;
+  cb.on_state = [&](const TransportStep& st, const Mesh& mesh, const std::vector<double>&) {
+    ASSERT_TRUE(check_mesh(mesh).ok()) << "step " << st.step << ": " << check_mesh(mesh).summary();
+  };
+  const TransportResult r = run_transport(square_grid(10, 10), t, s, cb);
+  EXPECT_GT(r.fallbacks, 0);
+  EXPECT_EQ(r.remeshes, 2 + r.fallbacks);
+  EXPECT_LT(r.shape_error_l1, 1e-3);
+}
+
 TEST(TransportLoop, RefusesBadSpecifications) {
   const Mesh m = square_grid(4, 4);
   TransportSpec t = translated_disc();
