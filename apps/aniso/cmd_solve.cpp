@@ -148,12 +148,104 @@ int run_transport_problem(const SolveArgs& a, const ProblemFile& pf) {
   return kDone;
 }
 
+/// A wave problem: windows of Hessian-adapted meshes (issue 16).
+int run_wave_problem(const SolveArgs& a, const ProblemFile& pf) {
+  namespace fs = std::filesystem;
+  const WaveSpec& w = *pf.wave;
+  if (a.verbose >= 1 && !a.json)
+    std::printf("aniso solve %s: %s, wave equation to t = %g, step %g, %s\n", a.problem.c_str(), pf.name.c_str(), w.t_end,
+                w.solver.dt,
+                pf.wave_adapt.every > 0 ? ("windows of " + std::to_string(pf.wave_adapt.every) + " steps").c_str()
+                                        : "fixed mesh");
+  OutputBatch batch;
+  std::string pvd = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
+  std::string csv = "step,t,vertices,elements,energy,energy_lost,remeshed,seconds\n";
+  const int last_step = static_cast<int>(std::ceil(w.t_end / w.solver.dt - 1e-9));
+  WaveCallbacks cb;
+  cb.on_step = [&](const WaveStepStats& s) {
+    char line[200];
+    std::snprintf(line, sizeof line, "%d,%.10g,%d,%d,%.10g,%.6g,%d,%.3f\n", s.step, s.t, s.vertices, s.elements, s.energy,
+                  s.energy_lost, s.remeshed ? 1 : 0, s.seconds);
+    csv += line;
+    if (a.verbose >= 2 || (a.verbose >= 1 && !a.json && s.step % 20 == 0))
+      std::fprintf(stderr, "step %5d  t %-8.4g %7d vertices  energy %.6g%s  %.1fs\n", s.step, s.t, s.vertices, s.energy,
+                   s.remeshed ? "  remeshed" : "", s.seconds);
+  };
+  cb.on_state = [&](const WaveStepStats& s, const Mesh& mesh, const WaveState& state) {
+    if (pf.save_every <= 0 || (s.step % pf.save_every != 0 && s.step != last_step)) return;
+    char name[64];
+    std::snprintf(name, sizeof name, "step_%06d.vtu", s.step);
+    if (s.step == 0) fs::create_directories(fs::path(a.outdir) / "series");
+    write_vtu(batch.add((fs::path(a.outdir) / "series" / name).string()), mesh, {{"u", 1, state.u}}, {});
+    char entry[160];
+    std::snprintf(entry, sizeof entry, "<DataSet timestep=\"%.10g\" part=\"0\" file=\"series/%s\"/>\n", s.t, name);
+    pvd += entry;
+  };
+  const WaveResult r = run_wave(pf.mesh, w, pf.wave_adapt, cb);
+  double l2 = -1, reference_seconds = 0;
+  if (pf.reference) {
+    WaveAdaptSpec fixed;
+    fixed.every = 0;
+    const WaveResult ref = run_wave(*pf.reference, w, fixed);
+    l2 = relative_l2_difference(r.mesh, r.state.u, ref.mesh, ref.state.u);
+    reference_seconds = ref.seconds;
+  }
+  fs::create_directories(a.outdir);
+  const std::string stem = (fs::path(a.outdir) / "solution").string();
+  VertexField u;
+  u.kind = VertexField::kScalar;
+  u.ncomp = 1;
+  u.values = r.state.u;
+  write_mesh(batch.add(stem + ".mesh"), r.mesh);
+  write_medit_sol(batch.add((fs::path(a.outdir) / "u.sol").string()), 2, {u});
+  write_vtu(batch.add(stem + ".vtu"), r.mesh, {{"u", 1, r.state.u}}, {});
+  if (pf.save_every > 0) write_text(batch, (fs::path(a.outdir) / "series.pvd").string(), pvd + "</Collection>\n</VTKFile>\n");
+  write_text(batch, (fs::path(a.outdir) / "history.csv").string(), csv);
+  nlohmann::json j;
+  j["problem"] = pf.path;
+  j["name"] = pf.name;
+  j["steps"] = r.steps;
+  j["dt"] = r.dt;
+  j["remeshes"] = r.remeshes;
+  j["vertices_mean"] = r.vertices_mean;
+  j["vertices_max"] = r.vertices_max;
+  j["vertices"] = r.mesh.n_vertices();
+  j["elements"] = r.mesh.n_cells();
+  j["energy_end"] = r.energy_end;
+  j["energy_lost_max"] = r.energy_lost_max;
+  j["energy_lost_total"] = r.energy_lost_total;
+  j["l2_rel_error"] = l2 >= 0 ? nlohmann::json(l2) : nlohmann::json(nullptr);
+  if (pf.reference) {
+    j["reference_vertices"] = pf.reference->n_vertices();
+    j["reference_seconds"] = reference_seconds;
+  }
+  j["seconds"] = r.seconds;
+  write_text(batch, (fs::path(a.outdir) / "report.json").string(), j.dump(2) + "\n");
+  batch.commit();
+  if (a.json)
+    std::printf("%s\n", j.dump().c_str());
+  else if (a.verbose >= 1) {
+    char ref[80] = "";
+    if (l2 >= 0) std::snprintf(ref, sizeof ref, ", relative L2 to the reference %.4g", l2);
+    std::printf("final: t = %g after %d steps, %.0f vertices on average (max %d), energy lost to remeshing %.3g%% "
+                "(largest %.3g%%)%s, %.1f s; wrote %s.mesh, u.sol, history.csv and report.json\n",
+                w.t_end, r.steps, r.vertices_mean, r.vertices_max, 100 * r.energy_lost_total, 100 * r.energy_lost_max,
+                ref, r.seconds, stem.c_str());
+  }
+  return kDone;
+}
+
 int run_solve(const SolveArgs& a) {
   ProblemFile pf = read_problem_file(a.problem);
   if (pf.transport) {
     if (a.moving_nodes) pf.interface.moving_nodes = true;
     if (a.remesh_every >= 0) pf.interface.every = a.remesh_every;
     return run_transport_problem(a, pf);
+  }
+  if (pf.wave) {
+    if (a.remesh_every >= 0) pf.wave_adapt.every = a.remesh_every;
+    if (a.target > 0) pf.wave_adapt.target = a.target;
+    return run_wave_problem(a, pf);
   }
   if (a.target > 0) pf.loop.target = a.target;
   if (a.cycles >= 0) pf.loop.cycles = a.cycles;

@@ -244,6 +244,57 @@ void read_transport_problem(const Reader& r, const json& j, ProblemFile& pf) {
   }
 }
 
+/// The wave problem's sections (the mesh is read already).
+void read_wave_problem(const Reader& r, const json& j, ProblemFile& pf) {
+  r.only_keys(j, "", {"name", "mesh", "wave", "adapt", "reference", "output"});
+  if (pf.mesh.dim != 2 || pf.mesh.n_tetrahedra() > 0) r.fail("mesh", "the wave equation works on planar triangle meshes");
+  const json& w = j["wave"];
+  if (!w.is_object()) r.fail("wave", "expected an object");
+  r.only_keys(w, "wave", {"c", "f", "dt", "t_end", "source_resolution"});
+  for (const char* key : {"f", "dt", "t_end"})
+    if (!w.contains(key)) r.fail(std::string("wave.") + key, "missing");
+  WaveSpec spec;
+  spec.f = expression_text(r, w["f"], "wave.f", {"t"});
+  spec.solver.dt = r.number(w["dt"], "wave.dt");
+  spec.t_end = r.number(w["t_end"], "wave.t_end");
+  if (w.contains("c")) spec.solver.c = r.number(w["c"], "wave.c");
+  if (w.contains("source_resolution")) spec.solver.source_resolution = r.number(w["source_resolution"], "wave.source_resolution");
+  if (!(spec.solver.dt > 0)) r.fail("wave.dt", "must be positive");
+  if (!(spec.t_end > 0)) r.fail("wave.t_end", "must be positive");
+  if (spec.t_end / spec.solver.dt > 1e6) r.fail("wave.dt", "more than a million steps to t_end");
+  if (!(spec.solver.c > 0)) r.fail("wave.c", "must be positive");
+  if (spec.solver.source_resolution < 0) r.fail("wave.source_resolution", "must not be negative");
+  pf.wave = spec;
+  WaveAdaptSpec& a = pf.wave_adapt;
+  if (j.contains("adapt")) {
+    const json& ad = j["adapt"];
+    if (!ad.is_object()) r.fail("adapt", "expected an object");
+    r.only_keys(ad, "adapt", {"every", "target", "norm", "hmin", "hmax", "hgrad", "predict_every"});
+    if (ad.contains("every")) a.every = r.integer(ad["every"], "adapt.every", 0, 1e6);
+    if (ad.contains("predict_every")) a.predict_every = r.integer(ad["predict_every"], "adapt.predict_every", 1, 1e6);
+    if (ad.contains("target")) a.target = r.number(ad["target"], "adapt.target");
+    if (ad.contains("norm")) a.norm = r.number(ad["norm"], "adapt.norm");
+    if (ad.contains("hmin")) a.hmin = r.number(ad["hmin"], "adapt.hmin");
+    if (ad.contains("hmax")) a.hmax = r.number(ad["hmax"], "adapt.hmax");
+    if (ad.contains("hgrad")) a.hgrad = r.number(ad["hgrad"], "adapt.hgrad");
+  } else {
+    a.every = 0;  // no adapt section: the mesh stays fixed
+  }
+  if (!(a.target >= 3)) r.fail("adapt.target", "must be at least 3 triangles");
+  if (!(a.norm > 0)) r.fail("adapt.norm", "must be positive");
+  if (a.hmin < 0 || a.hmax < 0) r.fail("adapt.hmin", "sizes must be positive");
+  if (j.contains("reference")) {
+    pf.reference = read_mesh_spec(r, j["reference"]);
+    if (pf.reference->dim != 2 || pf.reference->n_tetrahedra() > 0) r.fail("reference", "expected a planar mesh");
+  }
+  if (j.contains("output")) {
+    if (!j["output"].is_object()) r.fail("output", "expected an object");
+    r.only_keys(j["output"], "output", {"save_every"});
+    if (j["output"].contains("save_every"))
+      pf.save_every = r.integer(j["output"]["save_every"], "output.save_every", 0, 1e6);
+  }
+}
+
 }  // namespace
 
 ProblemFile read_problem_file(const std::string& path) {
@@ -268,8 +319,9 @@ ProblemFile read_problem_file(const std::string& path) {
   }
   const Reader r(path);
   if (!j.is_object()) r.fail("(top)", "expected a JSON object");
-  const bool transport = j.contains("transport");
-  if (!transport) r.only_keys(j, "", {"name", "mesh", "equation", "boundary", "supg", "adapt", "exact"});
+  const bool transport = j.contains("transport"), wave = j.contains("wave");
+  if (transport && wave) r.fail("wave", "a problem is a transport or a wave equation, not both");
+  if (!transport && !wave) r.only_keys(j, "", {"name", "mesh", "equation", "boundary", "supg", "adapt", "exact"});
   ProblemFile pf;
   pf.path = path;
   if (j.contains("name") && j["name"].is_string()) pf.name = j["name"].get<std::string>();
@@ -277,6 +329,10 @@ ProblemFile read_problem_file(const std::string& path) {
   pf.mesh = read_mesh_spec(r, j["mesh"]);
   if (transport) {
     read_transport_problem(r, j, pf);
+    return pf;
+  }
+  if (wave) {
+    read_wave_problem(r, j, pf);
     return pf;
   }
   const bool planar = pf.mesh.dim == 2 && pf.mesh.n_triangles() > 0 && pf.mesh.n_tetrahedra() == 0;

@@ -27,6 +27,13 @@
 ///                 "moving_nodes": false},
 ///   "output": {"save_every": 10}
 ///
+/// A wave problem has "wave", "adapt" (the windows), "reference" and "output":
+///
+///   "wave": {"c": 1, "f": "...", "dt": 0.005, "t_end": 1, "source_resolution": 0.005},
+///   "adapt": {"every": 5, "target": 8000, "norm": 2, "hmin": 0, "hmax": 0.05, "hgrad": 1.5,
+///             "predict_every": 1},
+///   "reference": {"square": 512}                // a fixed mesh, solved alongside
+///
 /// Unknown keys are errors (a misspelt key would otherwise silently do nothing).
 #include <optional>
 #include <string>
@@ -34,6 +41,7 @@
 #include "fem/problem.hpp"
 #include "mesh/mesh.hpp"
 #include "pipeline/transport_loop.hpp"
+#include "pipeline/wave_loop.hpp"
 
 namespace aniso {
 
@@ -64,6 +72,11 @@ struct ProblemFile {
   std::optional<TransportSpec> transport;
   InterfaceSpec interface;
   int save_every = 0;  ///< "output": {"save_every": k}: a time-series frame every k steps (0: none)
+  /// The wave equation (the "wave" section) with its windows ("adapt" read as WaveAdaptSpec) and
+  /// an optional fixed reference mesh ("reference", a mesh spec) for the relative L2 difference.
+  std::optional<WaveSpec> wave;
+  WaveAdaptSpec wave_adapt;
+  std::optional<Mesh> reference;
 };
 
 /// Reads and validates a problem file. Throws InputError naming the file and the key.

@@ -121,4 +121,25 @@ bad transport_too_many_steps "million" '{"mesh": {"square": 4}, "transport": {"p
 bad transport_with_boundary "unknown key" '{"mesh": {"square": 4}, "transport": {"phi": "x", "velocity": ["1", "0"], "dt": 0.1, "t_end": 1}, "interface": {"width": 0.1}, "boundary": []}'
 bad transport_width "interface.width" '{"mesh": {"square": 4}, "transport": {"phi": "x", "velocity": ["1", "0"], "dt": 0.1, "t_end": 1}, "interface": {"width": -1}}'
 bad transport_on_tets "planar" '{"mesh": {"cube": 2}, "transport": {"phi": "x", "velocity": ["1", "0"], "dt": 0.1, "t_end": 1}, "interface": {"width": 0.1}}'
+
+# the wave equation: a short run with windows and a fixed reference, its report and outputs
+printf '%s\n' '{"name": "pulse", "mesh": {"square": 10},
+  "wave": {"f": "(t < 0.05 ? 1 : 0) * exp(-((x-0.5)^2+(y-0.5)^2)/0.01)", "dt": 0.01, "t_end": 0.2},
+  "adapt": {"every": 5, "target": 800, "hmax": 0.1}, "reference": {"square": 40}, "output": {"save_every": 10}}' >"$W/pulse.json"
+expect_rc 0 "wave, 20 steps in windows of 5" "$ANISO" solve "$W/pulse.json" -o "$W/pulse" --json
+$PY - "$W/out" "$W/pulse" <<'PY' && pass "wave report: keys, remeshes, a small L2 difference, outputs" || fail "wave report: $(head -c 600 "$W/out")"
+import json, os, sys
+r = json.load(open(sys.argv[1]))
+for k in ["vertices_mean", "vertices_max", "l2_rel_error", "energy_end", "energy_lost_total", "seconds", "steps"]:
+    assert k in r, k
+assert r["steps"] == 20 and r["remeshes"] == 4, r
+assert 0 < r["l2_rel_error"] < 0.2, r["l2_rel_error"]
+assert r["energy_end"] > 0
+for f in ["solution.mesh", "u.sol", "solution.vtu", "history.csv", "report.json", "series.pvd", "series/step_000020.vtu"]:
+    assert os.path.getsize(os.path.join(sys.argv[2], f)) > 0, f
+PY
+bad wave_no_f "wave.f" '{"mesh": {"square": 4}, "wave": {"dt": 0.1, "t_end": 1}}'
+bad wave_and_transport "not both" '{"mesh": {"square": 4}, "wave": {"f": "0", "dt": 0.1, "t_end": 1}, "transport": {}}'
+bad wave_bad_adapt_key "adapt.cycles" '{"mesh": {"square": 4}, "wave": {"f": "0", "dt": 0.1, "t_end": 1}, "adapt": {"cycles": 3}}'
+bad wave_speed "wave.c" '{"mesh": {"square": 4}, "wave": {"f": "0", "dt": 0.1, "t_end": 1, "c": 0}}'
 finish

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Level-set transport (issue 16): the examples run as given, without the mass correction, with
+# moving nodes (remeshing every 5 steps) with and without it; the two unlisted transports against
+# a fixed uniform grid of at least as many vertices. Prints a markdown table (bench/RESULTS.md).
+# Usage: bench/transport.sh [build/bin/aniso]
+set -eu
+ANISO=${1:-build/bin/aniso}
+SRC=$(cd "$(dirname "$0")/.." && pwd)
+W=$(mktemp -d)
+trap 'rm -rf "$W"' EXIT
+row() {  # LABEL PROBLEM [options]: one table row
+  local label=$1 file=$2; shift 2
+  "$ANISO" solve "$file" -o "$W/out" --json -v -1 "$@" >"$W/r.json" || { echo "| $label | failed: exit $? |"; return; }
+  /usr/bin/python3 - "$W/r.json" "$label" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+print("| %s | %d | %.0f | %d | %d/%d/%d | %.2e | %.4g | %.1f |" % (sys.argv[2], r["steps"], r["vertices_mean"], r["vertices_max"],
+      r["remeshes"], r["moves"], r["fallbacks"], r["area_rel_error"], r["shape_error_l1"], r["seconds"]))
+PY
+}
+no_mass() {  # PROBLEM OUT: the problem without the mass correction
+  /usr/bin/python3 -c "import json,sys; p=json.load(open(sys.argv[1])); p['transport']['mass_correction']=False; json.dump(p, open(sys.argv[2],'w'))" "$1" "$2"
+}
+fixed() {  # PROBLEM N OUT: the problem on a fixed N x N grid
+  /usr/bin/python3 -c "import json,sys; p=json.load(open(sys.argv[1])); p['mesh']={'square': int(sys.argv[2])}; p['interface']['every']=0; json.dump(p, open(sys.argv[3],'w'))" "$1" "$2" "$3"
+}
+echo "| run | steps | vertices (mean) | max | remeshes/moves/fallbacks | area error | L1 shape error | s |"
+echo "|---|---|---|---|---|---|---|---|"
+for ex in zalesak vortex vortex_t2; do
+  P=$SRC/examples/$ex.json
+  no_mass "$P" "$W/${ex}_nm.json"
+  row "$ex" "$P"
+  row "$ex, no mass correction" "$W/${ex}_nm.json"
+  row "$ex, moving nodes, remesh every 5" "$P" --moving-nodes --remesh-every 5
+  row "$ex, moving nodes, remesh every 5, no mass correction" "$W/${ex}_nm.json" --moving-nodes --remesh-every 5
+done
+for ex in deformation rotating_square; do
+  P=$SRC/examples/$ex.json
+  "$ANISO" solve "$P" -o "$W/out" --json -v -1 >"$W/a.json"
+  n=$(/usr/bin/python3 -c "import json,math,sys; print(math.ceil(math.sqrt(json.load(open(sys.argv[1]))['vertices_mean'])))" "$W/a.json")
+  fixed "$P" "$n" "$W/${ex}_fixed.json"
+  row "$ex" "$P"
+  row "$ex, fixed ${n}x$n grid" "$W/${ex}_fixed.json"
+  row "$ex, moving nodes, remesh every 5" "$P" --moving-nodes --remesh-every 5
+done

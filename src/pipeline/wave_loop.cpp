@@ -1,0 +1,200 @@
+#include "pipeline/wave_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "adapt/adapt_to_metric.hpp"
+#include "core/error.hpp"
+#include "core/timer.hpp"
+#include "fem/transfer.hpp"
+#include "mesh/measure.hpp"
+#include "metric/eigen.hpp"
+#include "metric/hessian_metric.hpp"
+#include "metric/intersect.hpp"
+#include "metric/recovery.hpp"
+
+namespace aniso {
+
+namespace {
+
+void check_specs(const Mesh& mesh, const WaveSpec& w, const WaveAdaptSpec& a) {
+  if (mesh.dim != 2 || mesh.n_triangles() == 0 || mesh.n_tetrahedra() > 0)
+    throw InputError("wave: works on planar triangle meshes");
+  if (!(w.t_end > 0) || !std::isfinite(w.t_end)) throw InputError("wave.t_end: must be a positive time");
+  if (!(w.solver.dt > 0) || !std::isfinite(w.solver.dt)) throw InputError("wave.dt: must be a positive time step");
+  if (w.t_end / w.solver.dt > 1e6) throw InputError("wave.dt: more than a million steps to t_end");
+  if (a.every < 0) throw InputError("adapt.every: must be 0 (fixed mesh) or a number of steps");
+  if (a.every > 0 && !(a.target >= 3)) throw InputError("adapt.target: must be at least 3 triangles");
+  if (!(a.norm > 0)) throw InputError("adapt.norm: must be positive");
+  if (a.hmin < 0 || a.hmax < 0 || (a.hmax > 0 && a.hmin >= a.hmax)) throw InputError("adapt.hmin: must be in [0, hmax)");
+  if (a.predict_every < 1) throw InputError("adapt.predict_every: must be at least 1");
+}
+
+/// |H| of u at every vertex (stride 3), eigenvalues floored at `floor` so that intersections stay
+/// defined where u is flat.
+std::vector<double> absolute_hessians(const Mesh& mesh, const std::vector<double>& u, double floor) {
+  const RecoveredDerivatives d = recover_derivatives(mesh, u);
+  std::vector<double> h(d.hessian.size());
+  for (Index i = 0; i < mesh.n_vertices(); ++i)
+    sym_apply(Sym2::load(&d.hessian[3 * static_cast<size_t>(i)]), [&](double l) { return std::max(std::fabs(l), floor); })
+        .store(&h[3 * static_cast<size_t>(i)]);
+  return h;
+}
+
+double largest_entry(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m = std::max(m, std::fabs(x));
+  return m;
+}
+
+/// The window's metric on `solver`'s mesh: `steps` steps predicted from `state`.
+std::vector<double> window_metric(const WaveSolver& solver, WaveState state, int steps, const WaveAdaptSpec& spec) {
+  const Mesh& mesh = solver.mesh();
+  // the current state too: the new mesh must hold it without loss before the window starts (the
+  // transfer's energy loss is the interpolation error of u and v on the new mesh)
+  std::vector<std::vector<double>> fields = {state.u};
+  for (int k = 1; k <= steps; ++k) {
+    solver.step(state);
+    if (k % spec.predict_every == 0 || k == steps) fields.push_back(state.u);
+  }
+  // a floor relative to the largest second derivative the window will see: a quiet region keeps
+  // the hmax size, not a numerically zero tensor
+  double scale = 0;
+  std::vector<std::vector<double>> hessians;
+  for (const std::vector<double>& u : fields) {
+    hessians.push_back(absolute_hessians(mesh, u, 0.0));
+    scale = std::max(scale, largest_entry(hessians.back()));
+  }
+  const double floor = scale > 0 ? 1e-12 * scale : 1e-300;
+  std::vector<double> combined;
+  for (std::vector<double>& h : hessians) {
+    for (Index i = 0; i < mesh.n_vertices(); ++i)
+      sym_apply(Sym2::load(&h[3 * static_cast<size_t>(i)]), [&](double l) { return std::max(l, floor); })
+          .store(&h[3 * static_cast<size_t>(i)]);
+    combined = combined.empty() ? h : intersect_metric_fields(2, combined, h);
+  }
+  HessianMetricOptions mo;
+  mo.norm = spec.norm;
+  mo.target_elements = spec.target;
+  mo.hgrad = spec.hgrad;
+  mo.clip.hmin = spec.hmin;
+  if (spec.hmax > 0) mo.clip.hmax = spec.hmax;
+  return hessian_metric_field(mesh, combined, mo).metric;
+}
+
+/// (u, v, a) of `from` at the vertices of `to`, zero on `to`'s boundary edges (the Dirichlet
+/// condition: interpolation along a straight wall gives it anyway, up to round-off).
+WaveState transfer_state(const Mesh& from, const WaveState& s, const Mesh& to) {
+  const Index n = from.n_vertices();
+  std::vector<double> packed(3 * static_cast<size_t>(n));
+  for (Index i = 0; i < n; ++i) {
+    packed[3 * i] = s.u[i];
+    packed[3 * i + 1] = s.v[i];
+    packed[3 * i + 2] = s.a[i];
+  }
+  const std::vector<double> moved = transfer_p1(from, packed, 3, to);
+  WaveState r;
+  r.t = s.t;
+  const Index m = to.n_vertices();
+  r.u.resize(m);
+  r.v.resize(m);
+  r.a.resize(m);
+  for (Index i = 0; i < m; ++i) {
+    r.u[i] = moved[3 * i];
+    r.v[i] = moved[3 * i + 1];
+    r.a[i] = moved[3 * i + 2];
+  }
+  for (Index v : to.edges) r.u[v] = r.v[v] = r.a[v] = 0;
+  return r;
+}
+
+}  // namespace
+
+WaveResult run_wave(const Mesh& start, const WaveSpec& wave, const WaveAdaptSpec& adapt, const WaveCallbacks& callbacks) {
+  check_specs(start, wave, adapt);
+  Stopwatch clock;
+  WaveResult res;
+  const int n_steps = std::max(1, static_cast<int>(std::ceil(wave.t_end / wave.solver.dt - 1e-9)));
+  WaveOptions options = wave.solver;
+  options.dt = wave.t_end / n_steps;
+  res.dt = options.dt;
+  Mesh mesh = start;
+  auto solver = std::make_unique<WaveSolver>(mesh, wave.f, options);
+  WaveState state = solver->rest(0.0);
+  double vertex_sum = 0;
+  auto record = [&](int step, bool remeshed, double lost) {
+    WaveStepStats s;
+    s.step = step;
+    s.t = state.t;
+    s.vertices = mesh.n_vertices();
+    s.elements = mesh.n_triangles();
+    s.energy = solver->energy(state);
+    s.energy_lost = lost;
+    s.remeshed = remeshed;
+    s.seconds = clock.seconds();
+    res.history.push_back(s);
+    if (callbacks.on_step) callbacks.on_step(s);
+    if (callbacks.on_state) callbacks.on_state(s, mesh, state);
+  };
+  record(0, false, 0.0);
+  for (int n = 0; n < n_steps; ++n) {
+    bool remeshed = false;
+    double lost = 0;
+    if (adapt.every > 0 && n % adapt.every == 0) {
+      const int steps = std::min(adapt.every, n_steps - n);
+      AdaptToMetricOptions ao;
+      ao.hgrad = -1;  // graded in the metric already
+      ao.hmin = adapt.hmin;
+      if (adapt.hmax > 0) ao.hmax = adapt.hmax;
+      ao.log.verbosity = 0;
+      Mesh next = std::move(adapt_to_metric<2>(mesh, window_metric(*solver, state, steps, adapt), "wave window metric", ao).mesh);
+      const double before = solver->energy(state);
+      WaveState moved = transfer_state(mesh, state, next);
+      mesh = std::move(next);
+      solver = std::make_unique<WaveSolver>(mesh, wave.f, options);
+      state = std::move(moved);
+      const double after = solver->energy(state);
+      lost = before > 0 ? (before - after) / before : 0.0;
+      res.energy_lost_max = std::max(res.energy_lost_max, lost);
+      res.energy_lost_total += lost;
+      remeshed = true;
+      ++res.remeshes;
+    }
+    solver->step(state);
+    record(n + 1, remeshed, lost);
+    vertex_sum += mesh.n_vertices();
+    res.vertices_max = std::max(res.vertices_max, mesh.n_vertices());
+  }
+  res.steps = n_steps;
+  res.vertices_mean = vertex_sum / n_steps;
+  res.energy_end = solver->energy(state);
+  res.mesh = std::move(mesh);
+  res.state = std::move(state);
+  res.seconds = clock.seconds();
+  return res;
+}
+
+double relative_l2_difference(const Mesh& mesh, const std::vector<double>& u, const Mesh& reference,
+                              const std::vector<double>& u_reference) {
+  const std::vector<double> here = transfer_p1(mesh, u, 1, reference);
+  double diff = 0, norm = 0;
+  // ∫ w² of a P1 field w on each triangle: |T|/12 (Σ w_i² + (Σ w_i)²)
+  for (Index t = 0; t < reference.n_triangles(); ++t) {
+    const Index* v = &reference.triangles[3 * static_cast<size_t>(t)];
+    double sd = 0, sd2 = 0, sr = 0, sr2 = 0;
+    for (int i = 0; i < 3; ++i) {
+      const double d = here[v[i]] - u_reference[v[i]], r = u_reference[v[i]];
+      sd += d;
+      sd2 += d * d;
+      sr += r;
+      sr2 += r * r;
+    }
+    const double a = triangle_area(reference, t) / 12;
+    diff += a * (sd2 + sd * sd);
+    norm += a * (sr2 + sr * sr);
+  }
+  return norm > 0 ? std::sqrt(diff / norm) : std::sqrt(diff);
+}
+
+}  // namespace aniso
