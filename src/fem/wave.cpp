@@ -16,6 +16,7 @@ struct WaveSolver::Impl {
   Eigen::SparseMatrix<double> mass, stiffness;       // n × n
   std::vector<Index> dof;                            // vertex → free unknown, or kNone
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factor;  // M + c² dt²/4 K on the free unknowns
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> mass_factor;  // M on the free unknowns
   mutable Expression source;
   QuadratureRule rule;
   std::vector<char> subdivided;  // per triangle: the adaptive rule
@@ -44,7 +45,7 @@ WaveSolver::WaveSolver(const Mesh& mesh, const std::string& source, const WaveOp
     throw InputError(std::string("wave.f: ") + e.what());
   }
   const Index n = mesh.n_vertices();
-  std::vector<Eigen::Triplet<double>> m, k, a;
+  std::vector<Eigen::Triplet<double>> m, k, a, mf;
   impl_->dof.assign(n, 0);
   for (Index v : mesh.edges) impl_->dof[v] = kNone;
   for (Index i = 0; i < n; ++i)
@@ -78,7 +79,10 @@ WaveSolver::WaveSolver(const Mesh& mesh, const std::string& source, const WaveOp
         m.emplace_back(v[i], v[j], mij);
         k.emplace_back(v[i], v[j], kij);
         const Index fi = impl_->dof[v[i]], fj = impl_->dof[v[j]];
-        if (fi != kNone && fj != kNone) a.emplace_back(fi, fj, mij + weight * kij);
+        if (fi != kNone && fj != kNone) {
+          a.emplace_back(fi, fj, mij + weight * kij);
+          mf.emplace_back(fi, fj, mij);
+        }
       }
   }
   impl_->mass.resize(n, n);
@@ -89,6 +93,10 @@ WaveSolver::WaveSolver(const Mesh& mesh, const std::string& source, const WaveOp
   system.setFromTriplets(a.begin(), a.end());
   impl_->factor.compute(system);
   if (impl_->factor.info() != Eigen::Success) throw InputError("wave: the Newmark matrix could not be factored");
+  Eigen::SparseMatrix<double> mass_free(impl_->n_free, impl_->n_free);
+  mass_free.setFromTriplets(mf.begin(), mf.end());
+  impl_->mass_factor.compute(mass_free);
+  if (impl_->mass_factor.info() != Eigen::Success) throw InputError("wave: the mass matrix could not be factored");
 }
 
 WaveSolver::~WaveSolver() = default;
@@ -197,6 +205,19 @@ void WaveSolver::step(WaveState& s) const {
     s.a[i] = ai;
   }
   s.t = t1;
+}
+
+void WaveSolver::equilibrate(WaveState& s) const {
+  const Index n = mesh_.n_vertices();
+  check_state(s, n);
+  const std::vector<double> f = load(s.t);
+  const Eigen::Map<const Eigen::VectorXd> u(s.u.data(), n), load_vector(f.data(), n);
+  const Eigen::VectorXd rhs_full = load_vector - options_.c * options_.c * (impl_->stiffness * u);
+  Eigen::VectorXd rhs(impl_->n_free);
+  for (Index i = 0; i < n; ++i)
+    if (impl_->dof[i] != kNone) rhs[impl_->dof[i]] = rhs_full[i];
+  const Eigen::VectorXd a = impl_->mass_factor.solve(rhs);
+  for (Index i = 0; i < n; ++i) s.a[i] = impl_->dof[i] != kNone ? a[impl_->dof[i]] : 0.0;
 }
 
 double WaveSolver::mass_norm2(const std::vector<double>& w) const {

@@ -49,6 +49,9 @@ class WaveSolver {
   WaveState rest(double t = 0) const;
   /// Advances `s` by one step dt (sizes checked: InputError).
   void step(WaveState& s) const;
+  /// Sets the acceleration from the equation at s.t: M a = F(t) − c² K u (a state moved to this
+  /// mesh has u and v of its own but an acceleration that must agree with them).
+  void equilibrate(WaveState& s) const;
   /// The load vector F_i = ∫ f(·, time) λ_i (n_vertices; Σ F_i = ∫ f).
   std::vector<double> load(double time) const;
   /// ½ vᵀMv + ½ c² uᵀKu.

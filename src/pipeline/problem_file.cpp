@@ -269,7 +269,13 @@ void read_wave_problem(const Reader& r, const json& j, ProblemFile& pf) {
   if (j.contains("adapt")) {
     const json& ad = j["adapt"];
     if (!ad.is_object()) r.fail("adapt", "expected an object");
-    r.only_keys(ad, "adapt", {"every", "target", "norm", "hmin", "hmax", "hgrad", "predict_every"});
+    r.only_keys(ad, "adapt", {"every", "target", "norm", "hmin", "hmax", "hgrad", "predict_every", "transfer"});
+    if (ad.contains("transfer")) {
+      const std::string t = ad["transfer"].is_string() ? ad["transfer"].get<std::string>() : "";
+      if (t == "linear") a.transfer = WaveTransfer::kLinear;
+      else if (t == "quadratic") a.transfer = WaveTransfer::kQuadratic;
+      else r.fail("adapt.transfer", "expected \"linear\" or \"quadratic\"");
+    }
     if (ad.contains("every")) a.every = r.integer(ad["every"], "adapt.every", 0, 1e6);
     if (ad.contains("predict_every")) a.predict_every = r.integer(ad["predict_every"], "adapt.predict_every", 1, 1e6);
     if (ad.contains("target")) a.target = r.number(ad["target"], "adapt.target");

@@ -85,27 +85,67 @@ std::vector<double> window_metric(const WaveSolver& solver, WaveState state, int
 
 /// (u, v, a) of `from` at the vertices of `to`, zero on `to`'s boundary edges (the Dirichlet
 /// condition: interpolation along a straight wall gives it anyway, up to round-off).
-WaveState transfer_state(const Mesh& from, const WaveState& s, const Mesh& to) {
-  const Index n = from.n_vertices();
-  std::vector<double> packed(3 * static_cast<size_t>(n));
-  for (Index i = 0; i < n; ++i) {
-    packed[3 * i] = s.u[i];
-    packed[3 * i + 1] = s.v[i];
-    packed[3 * i + 2] = s.a[i];
+///
+/// kLinear: P1 interpolation (transfer_p1). kQuadratic: each field read at a new vertex p in the
+/// old triangle T as Σ λ_i (f_i + ∇f_i·(p − x_i) + ½ (p − x_i)ᵀ ∇²f_i (p − x_i)), the vertex
+/// derivatives recovered by least squares, clamped to the range of T's vertex values (no new
+/// extrema): exact for quadratics, where P1 interpolation flattens every crest by h²|∇²f|/8 and
+/// each remeshing takes that much of the wave's energy. The acceleration is then set from the
+/// equation on the new mesh either way (WaveSolver::equilibrate).
+WaveState transfer_state(const Mesh& from, const WaveState& s, const Mesh& to, WaveTransfer kind) {
+  if (kind == WaveTransfer::kLinear) {
+    const Index n = from.n_vertices();
+    std::vector<double> packed(2 * static_cast<size_t>(n));
+    for (Index i = 0; i < n; ++i) {
+      packed[2 * i] = s.u[i];
+      packed[2 * i + 1] = s.v[i];
+    }
+    const std::vector<double> moved = transfer_p1(from, packed, 2, to);
+    WaveState r;
+    r.t = s.t;
+    const Index m = to.n_vertices();
+    r.u.resize(m);
+    r.v.resize(m);
+    r.a.assign(m, 0.0);
+    for (Index i = 0; i < m; ++i) {
+      r.u[i] = moved[2 * i];
+      r.v[i] = moved[2 * i + 1];
+    }
+    for (Index v : to.edges) r.u[v] = r.v[v] = 0;
+    return r;
   }
-  const std::vector<double> moved = transfer_p1(from, packed, 3, to);
+  const std::vector<double>* fields[2] = {&s.u, &s.v};
+  RecoveredDerivatives d[2];
+  for (int f = 0; f < 2; ++f) d[f] = recover_derivatives(from, *fields[f]);
+  const P1Interpolator locator(from);
   WaveState r;
   r.t = s.t;
   const Index m = to.n_vertices();
-  r.u.resize(m);
-  r.v.resize(m);
-  r.a.resize(m);
-  for (Index i = 0; i < m; ++i) {
-    r.u[i] = moved[3 * i];
-    r.v[i] = moved[3 * i + 1];
-    r.a[i] = moved[3 * i + 2];
+  std::vector<double>* out[2] = {&r.u, &r.v};
+  for (int f = 0; f < 2; ++f) out[f]->assign(m, 0.0);
+  r.a.assign(m, 0.0);
+  Index hint = kNone;
+  for (Index i : hilbert_order(to.xyz)) {
+    const double* p = to.point(i);
+    const Location loc = locator.locate(p, hint);
+    hint = loc.triangle;
+    const Index* tv = &from.triangles[3 * static_cast<size_t>(loc.triangle)];
+    for (int f = 0; f < 2; ++f) {
+      double value = 0, lo = 1e300, hi = -1e300;
+      for (int k = 0; k < 3; ++k) {
+        const Index j = tv[k];
+        const double dx = p[0] - from.point(j)[0], dy = p[1] - from.point(j)[1];
+        const double* g = &d[f].gradient[2 * static_cast<size_t>(j)];
+        const double* h = &d[f].hessian[3 * static_cast<size_t>(j)];
+        const double fj = (*fields[f])[j];
+        value += loc.bary[k] * (fj + g[0] * dx + g[1] * dy + 0.5 * (h[0] * dx * dx + 2 * h[1] * dx * dy + h[2] * dy * dy));
+        lo = std::min(lo, fj);
+        hi = std::max(hi, fj);
+      }
+      (*out[f])[i] = std::clamp(value, lo, hi);
+    }
   }
-  for (Index v : to.edges) r.u[v] = r.v[v] = r.a[v] = 0;
+  for (Index v : to.edges) r.u[v] = r.v[v] = 0;
   return r;
 }
 
@@ -150,10 +190,11 @@ WaveResult run_wave(const Mesh& start, const WaveSpec& wave, const WaveAdaptSpec
       ao.log.verbosity = 0;
       Mesh next = std::move(adapt_to_metric<2>(mesh, window_metric(*solver, state, steps, adapt), "wave window metric", ao).mesh);
       const double before = solver->energy(state);
-      WaveState moved = transfer_state(mesh, state, next);
+      WaveState moved = transfer_state(mesh, state, next, adapt.transfer);
       mesh = std::move(next);
       solver = std::make_unique<WaveSolver>(mesh, wave.f, options);
       state = std::move(moved);
+      solver->equilibrate(state);
       const double after = solver->energy(state);
       lost = before > 0 ? (before - after) / before : 0.0;
       res.energy_lost_max = std::max(res.energy_lost_max, lost);

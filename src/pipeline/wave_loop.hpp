@@ -7,8 +7,8 @@
 ///   2. the window's metric: the intersection over those steps of |H(u)| (as tensors), scaled by
 ///      the L^p optimum of hessian_metric_field to the target count — so the mesh resolves u
 ///      wherever it will be during the window (a moving source does not outrun its refinement);
-///   3. the engine adapts M to it; (u, v, a) at t move to the new mesh by P1 interpolation (the
-///      energy before and after is measured: what the remeshing lost);
+///   3. the engine adapts M to it; (u, v) at t move to the new mesh (WaveTransfer) and a is set
+///      from the equation there (the energy before and after is measured: what the remeshing lost);
 ///   4. the window solved again on the new mesh.
 /// With every = 0 the mesh stays fixed (the reference runs).
 #include <functional>
@@ -26,6 +26,15 @@ struct WaveSpec {
   double t_end = 0;
 };
 
+/// How (u, v) move to a new mesh (the acceleration is then set from the equation).
+enum class WaveTransfer {
+  /// P1 interpolation: dissipative (2.4–9.6% of the energy over examples/wave.json), the lower L2
+  /// error (0.0129 against 0.0160 at 4.4k vertices: the damping also takes dispersion error)
+  kLinear,
+  /// the recovered quadratic Taylor, clamped: the energy within 1% (−0.7%, −0.3%), L2 higher
+  kQuadratic,
+};
+
 struct WaveAdaptSpec {
   int every = 5;               ///< steps per window (0: fixed mesh)
   double target = 4000;        ///< triangles of each window's mesh
@@ -33,6 +42,7 @@ struct WaveAdaptSpec {
   double hmin = 0, hmax = 0;   ///< size bounds (0: none / a tenth of the domain)
   double hgrad = 1.5;          ///< gradation of the metric (≤ 0: none)
   int predict_every = 1;       ///< the window's Hessians at every this many steps
+  WaveTransfer transfer = WaveTransfer::kLinear;
 };
 
 struct WaveStepStats {

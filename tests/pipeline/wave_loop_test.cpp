@@ -50,6 +50,20 @@ TEST(WaveLoop, WindowMeshesBeatAFixedMeshOfAsManyVertices) {
       << "adapted " << e_adapted << " uniform " << e_uniform;
 }
 
+TEST(WaveLoop, TheQuadraticTransferChangesTheEnergyLessThanTheLinearOne) {
+  WaveAdaptSpec a;
+  a.every = 5;
+  a.target = 3000;
+  a.hmax = 0.1;
+  const WaveResult linear = run_wave(square_grid(10, 10), moving_pulse(), a);
+  a.transfer = WaveTransfer::kQuadratic;
+  const WaveResult quadratic = run_wave(square_grid(10, 10), moving_pulse(), a);
+  EXPECT_GT(linear.energy_lost_total, 0.0);
+  // measured: linear loses 2.6%, the quadratic gains 1.7% (its clamped Taylor steepens a little)
+  EXPECT_LT(std::fabs(quadratic.energy_lost_total), linear.energy_lost_total)
+      << "quadratic " << quadratic.energy_lost_total << " linear " << linear.energy_lost_total;
+}
+
 TEST(WaveLoop, RefusesBadSpecifications) {
   const Mesh m = square_grid(4, 4);
   WaveSpec w = moving_pulse();
