@@ -8,6 +8,7 @@
 #include "cli.hpp"
 #include "core/error.hpp"
 #include "io/mesh_io.hpp"
+#include "io/svg.hpp"
 #include "io/vtu.hpp"
 #include "pipeline/solve_loop.hpp"
 
@@ -21,6 +22,7 @@ struct SolveArgs {
   int cycles = -1;
   bool json = false;
   bool moving_nodes = false;
+  std::string frames;  ///< a PNG per saved step into this folder (time-dependent problems)
   int remesh_every = -1;
   int verbose = 1;
 };
@@ -87,6 +89,31 @@ nlohmann::json transport_report(const ProblemFile& pf, const TransportResult& r)
   return j;
 }
 
+/// The steps a time-dependent run saves: every save_every (else every 10 when frames are asked
+/// for), and the last.
+bool saved_step(int step, int save_every, int last_step, bool frames) {
+  const int every = save_every > 0 ? save_every : frames ? 10 : 0;
+  return every > 0 && (step % every == 0 || step == last_step);
+}
+
+/// A PNG of the mesh coloured by a vertex field (the mean of each triangle's vertices) in [lo, hi].
+void write_frame(OutputBatch& batch, const std::string& dir, int step, const Mesh& mesh, const std::vector<double>& field,
+                 double lo, double hi, const std::string& label) {
+  namespace fs = std::filesystem;
+  if (step == 0) fs::create_directories(dir);
+  std::vector<double> cell(mesh.n_triangles());
+  for (Index t = 0; t < mesh.n_triangles(); ++t)
+    cell[t] = (field[mesh.triangles[3 * t]] + field[mesh.triangles[3 * t + 1]] + field[mesh.triangles[3 * t + 2]]) / 3;
+  PictureOptions o;
+  o.width = 800;
+  o.value_min = lo;
+  o.value_max = hi > lo ? hi : lo + 1;
+  o.legend_label = label;
+  char name[64];
+  std::snprintf(name, sizeof name, "frame_%06d.png", step);
+  write_png(batch.add((fs::path(dir) / name).string()), mesh, cell, o);
+}
+
 /// A time-dependent problem: the level-set transport (issue 16).
 int run_transport_problem(const SolveArgs& a, const ProblemFile& pf) {
   namespace fs = std::filesystem;
@@ -109,7 +136,10 @@ int run_transport_problem(const SolveArgs& a, const ProblemFile& pf) {
     if (s.step == 0) area_start = s.area;
     if (a.verbose >= 2 || (a.verbose >= 1 && !a.json && s.step % 10 == 0))
       std::fprintf(stderr, "%s\n", transport_step_line(s, area_start).c_str());  // progress on stderr
-    if (pf.save_every <= 0 || (s.step % pf.save_every != 0 && s.step != last_step)) return;
+    if (!saved_step(s.step, pf.save_every, last_step, !a.frames.empty())) return;
+    // φ from −4ε (red, inside) to 4ε (blue): the interface's layer in the middle of the map
+    if (!a.frames.empty()) write_frame(batch, a.frames, s.step, mesh, phi, -4 * pf.interface.width, 4 * pf.interface.width, "phi");
+    if (pf.save_every <= 0) return;
     char name[64];
     std::snprintf(name, sizeof name, "step_%06d.vtu", s.step);
     // made once the specification has passed its checks and the first mesh exists, so that a bad
@@ -172,7 +202,13 @@ int run_wave_problem(const SolveArgs& a, const ProblemFile& pf) {
                    s.remeshed ? "  remeshed" : "", s.seconds);
   };
   cb.on_state = [&](const WaveStepStats& s, const Mesh& mesh, const WaveState& state) {
-    if (pf.save_every <= 0 || (s.step % pf.save_every != 0 && s.step != last_step)) return;
+    if (!saved_step(s.step, pf.save_every, last_step, !a.frames.empty())) return;
+    if (!a.frames.empty()) {  // u symmetric about 0 in each frame's own range
+      double m = 0;
+      for (double x : state.u) m = std::max(m, std::fabs(x));
+      write_frame(batch, a.frames, s.step, mesh, state.u, -m, m, "u");
+    }
+    if (pf.save_every <= 0) return;
     char name[64];
     std::snprintf(name, sizeof name, "step_%06d.vtu", s.step);
     if (s.step == 0) fs::create_directories(fs::path(a.outdir) / "series");
@@ -318,6 +354,7 @@ Command add_solve(CLI::App& root) {
   app->add_flag("--json", args->json, "print the report as one JSON object");
   app->add_flag("--moving-nodes", args->moving_nodes,
                 "transport: between remeshings, move the vertices with the flow instead of interpolating");
+  app->add_option("--frames", args->frames, "time-dependent problems: a PNG per saved step (output.save_every, else 10) into this folder");
   app->add_option("--remesh-every", args->remesh_every, "transport: override interface.every (steps between remeshings; 0: fixed mesh)");
   app->add_option("-v,--verbose", args->verbose, "verbosity: -1 silent, 0 warnings and errors only, 1 summary (default), 2 detail");
   return {app, [args] { return run_solve(*args); }};

@@ -113,6 +113,8 @@ rows = open(os.path.join(d, "history.csv")).read().split()
 assert rows[0].startswith("step,t,vertices") and len(rows) == 10, rows[:2]
 assert open(os.path.join(d, "series.pvd")).read().count("<DataSet") == 3
 PY
+expect_rc 0 "transport with --frames" "$ANISO" solve "$W/disc.json" -o "$W/disc_frames" --frames "$W/frames" -v 0
+[ "$(ls "$W/frames" | grep -c '^frame_0000[0-9][0-9].png$')" -eq 3 ] && pass "a PNG per saved step (0, 4, 8)" || fail "frames: $(ls "$W/frames")"
 bad transport_no_interface "interface" '{"mesh": {"square": 4}, "transport": {"phi": "x", "velocity": ["1", "0"], "dt": 0.1, "t_end": 1}}'
 bad transport_velocity_size "transport.velocity" '{"mesh": {"square": 4}, "transport": {"phi": "x", "velocity": ["1"], "dt": 0.1, "t_end": 1}, "interface": {"width": 0.1}}'
 bad transport_velocity_variable "transport.velocity\[1\]" '{"mesh": {"square": 4}, "transport": {"phi": "x", "velocity": ["1", "s"], "dt": 0.1, "t_end": 1}, "interface": {"width": 0.1}}'
