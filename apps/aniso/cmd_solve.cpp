@@ -85,6 +85,14 @@ nlohmann::json transport_report(const ProblemFile& pf, const TransportResult& r)
   j["largest_shift"] = 0.0;
   for (const TransportStep& s : r.history) j["largest_shift"] = std::max(j["largest_shift"].get<double>(), std::fabs(s.shift));
   j["shape_error_l1"] = r.shape_error_l1 >= 0 ? nlohmann::json(r.shape_error_l1) : nlohmann::json(nullptr);
+  if (r.phi.size() > 1) {  // a multidomain problem: per level set as well
+    j["level_sets"] = r.phi.size();
+    j["areas_start"] = r.areas_start;
+    j["areas_end"] = r.areas_end;
+    nlohmann::json errors = nlohmann::json::array();
+    for (double e : r.shape_errors) errors.push_back(e >= 0 ? nlohmann::json(e) : nlohmann::json(nullptr));
+    j["shape_errors_l1"] = errors;
+  }
   j["seconds"] = r.seconds;
   return j;
 }
@@ -114,6 +122,13 @@ void write_frame(OutputBatch& batch, const std::string& dir, int step, const Mes
   write_png(batch.add((fs::path(dir) / name).string()), mesh, cell, o);
 }
 
+/// The level sets as VTU point arrays: phi, phi2, phi3, ...
+std::vector<NamedArray> phi_arrays(const std::vector<std::vector<double>>& phis) {
+  std::vector<NamedArray> arrays;
+  for (size_t k = 0; k < phis.size(); ++k) arrays.push_back({k == 0 ? "phi" : "phi" + std::to_string(k + 1), 1, phis[k]});
+  return arrays;
+}
+
 /// A time-dependent problem: the level-set transport (issue 16).
 int run_transport_problem(const SolveArgs& a, const ProblemFile& pf) {
   namespace fs = std::filesystem;
@@ -132,7 +147,8 @@ int run_transport_problem(const SolveArgs& a, const ProblemFile& pf) {
     csv += line;
   };
   double area_start = 0;
-  cb.on_state = [&](const TransportStep& s, const Mesh& mesh, const std::vector<double>& phi) {
+  cb.on_state = [&](const TransportStep& s, const Mesh& mesh, const std::vector<std::vector<double>>& phis) {
+    const std::vector<double>& phi = phis.front();
     if (s.step == 0) area_start = s.area;
     if (a.verbose >= 2 || (a.verbose >= 1 && !a.json && s.step % 10 == 0))
       std::fprintf(stderr, "%s\n", transport_step_line(s, area_start).c_str());  // progress on stderr
@@ -145,7 +161,7 @@ int run_transport_problem(const SolveArgs& a, const ProblemFile& pf) {
     // made once the specification has passed its checks and the first mesh exists, so that a bad
     // problem leaves nothing behind
     if (s.step == 0) fs::create_directories(fs::path(a.outdir) / "series");
-    write_vtu(batch.add((fs::path(a.outdir) / "series" / name).string()), mesh, {{"phi", 1, phi}}, {});
+    write_vtu(batch.add((fs::path(a.outdir) / "series" / name).string()), mesh, phi_arrays(phis), {});
     char entry[160];
     std::snprintf(entry, sizeof entry, "<DataSet timestep=\"%.10g\" part=\"0\" file=\"series/%s\"/>\n", s.t, name);
     pvd += entry;
@@ -153,13 +169,17 @@ int run_transport_problem(const SolveArgs& a, const ProblemFile& pf) {
   const TransportResult r = run_transport(pf.mesh, *pf.transport, pf.interface, cb);
   fs::create_directories(a.outdir);
   const std::string stem = (fs::path(a.outdir) / "solution").string();
-  VertexField phi;
-  phi.kind = VertexField::kScalar;
-  phi.ncomp = 1;
-  phi.values = r.phi;
+  std::vector<VertexField> phi_fields;
+  for (const std::vector<double>& values : r.phi) {
+    VertexField phi;
+    phi.kind = VertexField::kScalar;
+    phi.ncomp = 1;
+    phi.values = values;
+    phi_fields.push_back(std::move(phi));
+  }
   write_mesh(batch.add(stem + ".mesh"), r.mesh);
-  write_medit_sol(batch.add((fs::path(a.outdir) / "phi.sol").string()), 2, {phi});
-  write_vtu(batch.add(stem + ".vtu"), r.mesh, {{"phi", 1, r.phi}}, {});
+  write_medit_sol(batch.add((fs::path(a.outdir) / "phi.sol").string()), 2, phi_fields);
+  write_vtu(batch.add(stem + ".vtu"), r.mesh, phi_arrays(r.phi), {});
   if (pf.save_every > 0) write_text(batch, (fs::path(a.outdir) / "series.pvd").string(), pvd + "</Collection>\n</VTKFile>\n");
   write_text(batch, (fs::path(a.outdir) / "history.csv").string(), csv);
   const nlohmann::json report = transport_report(pf, r);

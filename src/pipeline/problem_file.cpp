@@ -184,7 +184,24 @@ TransportSpec read_transport(const Reader& r, const json& j) {
   TransportSpec t;
   for (const char* key : {"phi", "velocity", "dt", "t_end"})
     if (!j.contains(key)) r.fail(std::string("transport.") + key, "missing");
-  t.phi = expression_text(r, j["phi"], "transport.phi");
+  // one level set, or a list of them (a multidomain problem); "exact" likewise (null: none)
+  auto texts = [&](const json& v, const std::string& key, bool nulls) {
+    std::vector<std::string> out;
+    if (!v.is_array()) {
+      out.push_back(expression_text(r, v, key));
+      return out;
+    }
+    if (v.empty()) r.fail(key, "expected an expression or a non-empty list of expressions");
+    for (size_t k = 0; k < v.size(); ++k) {
+      if (nulls && v[k].is_null()) {
+        out.emplace_back();
+        continue;
+      }
+      out.push_back(expression_text(r, v[k], key + "[" + std::to_string(k) + "]"));
+    }
+    return out;
+  };
+  t.phi = texts(j["phi"], "transport.phi", false);
   if (!j["velocity"].is_array() || j["velocity"].size() != 2)
     r.fail("transport.velocity", "expected [vx, vy], expressions of x, y and t");
   for (int k = 0; k < 2; ++k)
@@ -200,7 +217,10 @@ TransportSpec read_transport(const Reader& r, const json& j) {
     if (!j["mass_correction"].is_boolean()) r.fail("transport.mass_correction", "expected true or false");
     t.mass_correction = j["mass_correction"].get<bool>();
   }
-  if (j.contains("exact")) t.exact = expression_text(r, j["exact"], "transport.exact");
+  if (j.contains("exact")) {
+    t.exact = texts(j["exact"], "transport.exact", true);
+    if (t.exact.size() != t.phi.size()) r.fail("transport.exact", "expected one per level set of transport.phi");
+  }
   return t;
 }
 

@@ -113,8 +113,12 @@ std::vector<double> phi0_at_vertices(const Mesh& mesh, const Expression& phi0, d
 /// part of the way reads φ by characteristics from the mesh as it was. False (nothing changed)
 /// when that inverts a triangle too, or when the fade would reach a vertex within `full` of the
 /// interface (an interface near a wall).
-bool move_with_flow(Mesh& mesh, std::vector<double>& phi, const VelocityField& velocity, double t, double dt,
-                    int substeps, double full, double fade) {
+bool move_with_flow(Mesh& mesh, std::vector<std::vector<double>>& phis, const VelocityField& velocity, double t,
+                    double dt, int substeps, double full, double fade) {
+  // the distance to the nearest interface, as far as the level sets know it
+  std::vector<double> nearest(mesh.n_vertices(), 1e300);
+  for (const std::vector<double>& phi : phis)
+    for (Index i = 0; i < mesh.n_vertices(); ++i) nearest[i] = std::min(nearest[i], std::fabs(phi[i]));
   std::vector<double> walls;
   for (Index e = 0; e < mesh.n_edges(); ++e)
     for (int k = 0; k < 2; ++k)
@@ -134,10 +138,10 @@ bool move_with_flow(Mesh& mesh, std::vector<double>& phi, const VelocityField& v
     for (Index i = 0; i < mesh.n_vertices(); ++i) {
       double weight = on_wall[i] ? 0.0 : 1.0;
       if (faded)
-        weight = std::min({weight, std::max(0.0, 1 - (std::fabs(phi[i]) - full) / fade), wall_distance[i] / fade});
+        weight = std::min({weight, std::max(0.0, 1 - (nearest[i] - full) / fade), wall_distance[i] / fade});
       // the interface's own zone moves whole or not at all: a band that lags behind the interface
       // loses it (a rotation faded so, with the fade wider than the domain, had 30x the L1 error)
-      if (faded && weight < 1 && std::fabs(phi[i]) <= full) {
+      if (faded && weight < 1 && nearest[i] <= full) {
         read_vertices.clear();
         xyz.clear();
         break;
@@ -154,9 +158,11 @@ bool move_with_flow(Mesh& mesh, std::vector<double>& phi, const VelocityField& v
       valid = orient2d(&xyz[2 * v[0]], &xyz[2 * v[1]], &xyz[2 * v[2]]) > 0;
     }
     if (!valid) continue;
-    const std::vector<double> read =
-        characteristics_step(P1Interpolator(mesh), phi, read_points, velocity, t, dt, substeps);
-    for (size_t k = 0; k < read_vertices.size(); ++k) phi[read_vertices[k]] = read[k];
+    const P1Interpolator old_mesh(mesh);
+    for (std::vector<double>& phi : phis) {
+      const std::vector<double> read = characteristics_step(old_mesh, phi, read_points, velocity, t, dt, substeps);
+      for (size_t k = 0; k < read_vertices.size(); ++k) phi[read_vertices[k]] = read[k];
+    }
     mesh.xyz = std::move(xyz);
     return true;
   }
@@ -166,6 +172,9 @@ bool move_with_flow(Mesh& mesh, std::vector<double>& phi, const VelocityField& v
 void check_specs(const Mesh& mesh, const TransportSpec& t, const InterfaceSpec& s) {
   if (mesh.dim != 2 || mesh.n_triangles() == 0 || mesh.n_tetrahedra() > 0)
     throw InputError("transport: works on planar triangle meshes (3D follows the 3D solver)");
+  if (t.phi.empty()) throw InputError("transport.phi: no level set");
+  if (!t.exact.empty() && t.exact.size() != t.phi.size())
+    throw InputError("transport.exact: one per level set (" + std::to_string(t.phi.size()) + "), or none");
   if (!(t.dt > 0) || !std::isfinite(t.dt)) throw InputError("transport.dt: must be a positive time step");
   if (!(t.t_end > 0) || !std::isfinite(t.t_end)) throw InputError("transport.t_end: must be a positive time");
   if (t.t_end / t.dt > 1e6) throw InputError("transport.dt: more than a million steps to t_end");
@@ -182,7 +191,7 @@ void check_specs(const Mesh& mesh, const TransportSpec& t, const InterfaceSpec& 
 
 }  // namespace
 
-std::vector<double> transport_window_metric(const Mesh& mesh, const std::vector<double>& phi, double t, double dt,
+std::vector<double> transport_window_metric(const Mesh& mesh, const std::vector<std::vector<double>>& phis, double t, double dt,
                                             const TransportSpec& transport, const InterfaceSpec& interface) {
   const InterfaceSpec spec = resolved(interface, mesh, transport);
   const VelocityField v(transport.velocity[0], transport.velocity[1]);
@@ -190,12 +199,13 @@ std::vector<double> transport_window_metric(const Mesh& mesh, const std::vector<
   std::vector<double> window;
   // with moving nodes the refined band travels with the interface: one step ahead is enough
   const int ahead = spec.moving_nodes ? 1 : std::max(1, spec.every);
-  for (int j = 1; j <= ahead; ++j) {
-    const std::vector<double> predicted =
-        characteristics_step(here, phi, mesh.xyz, v, t, j * dt, transport.substeps * j);
-    std::vector<double> m = level_set_metric(mesh, predicted, spec);
-    window = window.empty() ? std::move(m) : intersect_metric_fields(2, window, m);
-  }
+  for (const std::vector<double>& phi : phis)
+    for (int j = 1; j <= ahead; ++j) {
+      const std::vector<double> predicted =
+          characteristics_step(here, phi, mesh.xyz, v, t, j * dt, transport.substeps * j);
+      std::vector<double> m = level_set_metric(mesh, predicted, spec);
+      window = window.empty() ? std::move(m) : intersect_metric_fields(2, window, m);
+    }
   return window;
 }
 
@@ -209,15 +219,29 @@ TransportResult run_transport(const Mesh& start, const TransportSpec& transport,
   tr.dt = transport.t_end / n_steps;
   res.dt = tr.dt;
   const InterfaceSpec spec = resolved(interface, start, tr);
-  const Expression phi0 = Expression::parse(tr.phi);
+  std::vector<Expression> phi0;
+  for (const std::string& text : tr.phi) phi0.push_back(Expression::parse(text));
   const VelocityField velocity(tr.velocity[0], tr.velocity[1]);
+  auto sample_all = [&](const Mesh& m) {
+    std::vector<std::vector<double>> v;
+    for (const Expression& e : phi0) v.push_back(phi0_at_vertices(m, e, spec.band));
+    return v;
+  };
+  const size_t n_sets = phi0.size();
 
   Mesh mesh = start;
   if (spec.every > 0)
-    for (int c = 0; c < spec.initial_cycles; ++c)
-      mesh = adapt_to(mesh, level_set_metric(mesh, phi0_at_vertices(mesh, phi0, spec.band), spec), spec);
-  std::vector<double> phi = phi0_at_vertices(mesh, phi0, spec.band);
-  res.area_start = enclosed_area(mesh, phi);
+    for (int c = 0; c < spec.initial_cycles; ++c) {
+      const std::vector<std::vector<double>> now = sample_all(mesh);
+      std::vector<double> metric;
+      for (const std::vector<double>& phi : now) {
+        std::vector<double> m = level_set_metric(mesh, phi, spec);
+        metric = metric.empty() ? std::move(m) : intersect_metric_fields(2, metric, m);
+      }
+      mesh = adapt_to(mesh, std::move(metric), spec);
+    }
+  std::vector<std::vector<double>> phi = sample_all(mesh);
+  for (const std::vector<double>& f : phi) res.areas_start.push_back(enclosed_area(mesh, f));
 
   auto record = [&](int step, double t, bool remeshed, bool moved, double shift) {
     TransportStep s;
@@ -225,7 +249,10 @@ TransportResult run_transport(const Mesh& start, const TransportSpec& transport,
     s.t = t;
     s.vertices = mesh.n_vertices();
     s.elements = mesh.n_triangles();
-    s.area = enclosed_area(mesh, phi);
+    for (const std::vector<double>& f : phi) {
+      s.areas.push_back(enclosed_area(mesh, f));
+      s.area += s.areas.back();
+    }
     s.shift = shift;
     s.remeshed = remeshed;
     s.moved = moved;
@@ -254,23 +281,37 @@ TransportResult run_transport(const Mesh& start, const TransportSpec& transport,
     if (remesh) {
       const P1Interpolator old_mesh(mesh);
       Mesh next = adapt_to(mesh, transport_window_metric(mesh, phi, t, tr.dt, tr, spec), spec);
-      phi = characteristics_step(old_mesh, phi, next.xyz, velocity, t, tr.dt, tr.substeps);
+      for (std::vector<double>& f : phi) f = characteristics_step(old_mesh, f, next.xyz, velocity, t, tr.dt, tr.substeps);
       mesh = std::move(next);  // old_mesh refers to the old storage until here only
       ++res.remeshes;
     } else if (!moved) {
-      phi = characteristics_step(P1Interpolator(mesh), phi, mesh.xyz, velocity, t, tr.dt, tr.substeps);
+      const P1Interpolator here(mesh);
+      for (std::vector<double>& f : phi) f = characteristics_step(here, f, mesh.xyz, velocity, t, tr.dt, tr.substeps);
     }
-    if (tr.reinit_every > 0 && (n + 1) % tr.reinit_every == 0) redistance(mesh, phi, spec.band);
-    const double shift = tr.mass_correction ? shift_to_area(mesh, phi, res.area_start, spec.band) : 0.0;
+    double shift = 0;
+    for (size_t k = 0; k < n_sets; ++k) {
+      if (tr.reinit_every > 0 && (n + 1) % tr.reinit_every == 0) redistance(mesh, phi[k], spec.band);
+      if (tr.mass_correction) {
+        const double c = shift_to_area(mesh, phi[k], res.areas_start[k], spec.band);
+        if (std::fabs(c) > std::fabs(shift)) shift = c;
+      }
+    }
     record(n + 1, (n + 1) * tr.dt, remesh, moved, shift);
     vertex_sum += mesh.n_vertices();
     res.vertices_max = std::max(res.vertices_max, mesh.n_vertices());
   }
   res.steps = n_steps;
   res.vertices_mean = vertex_sum / n_steps;
-  res.area_end = res.history.back().area;
-  res.area_rel_error = std::fabs(res.area_end - res.area_start) / std::max(res.area_start, 1e-300);
-  if (tr.exact) res.shape_error_l1 = shape_error_l1(mesh, phi, Expression::parse(*tr.exact));
+  res.areas_end = res.history.back().areas;
+  for (size_t k = 0; k < n_sets; ++k) {
+    res.area_start += res.areas_start[k];
+    res.area_end += res.areas_end[k];
+    res.area_rel_error = std::max(res.area_rel_error, std::fabs(res.areas_end[k] - res.areas_start[k]) /
+                                                          std::max(res.areas_start[k], 1e-300));
+    const bool has_exact = k < tr.exact.size() && !tr.exact[k].empty();
+    res.shape_errors.push_back(has_exact ? shape_error_l1(mesh, phi[k], Expression::parse(tr.exact[k])) : -1.0);
+    if (has_exact) res.shape_error_l1 = std::max(res.shape_error_l1, 0.0) + res.shape_errors.back();
+  }
   res.mesh = std::move(mesh);
   res.phi = std::move(phi);
   res.seconds = clock.seconds();

@@ -37,13 +37,17 @@
 namespace aniso {
 
 struct TransportSpec {
-  std::string phi;               ///< φ₀, an expression of x, y (negative inside)
+  /// φ₀ of each level set, expressions of x, y (negative inside); several level sets are
+  /// carried together (a multidomain problem: the mesh follows every interface, the window
+  /// metric being the intersection of theirs)
+  std::vector<std::string> phi;
   std::string velocity[2];       ///< v, expressions of x, y, t
   double dt = 0, t_end = 0;      ///< time step (rounded so that whole steps reach t_end), final time
   int substeps = 4;              ///< RK4 steps per characteristic foot
   int reinit_every = 1;          ///< steps between re-initialisations (0: never)
   bool mass_correction = true;   ///< restore the initial area after each step
-  std::optional<std::string> exact;  ///< φ at t_end, for the shape error
+  /// φ at t_end of each level set, for the shape error: empty, or one per level set ("" for none)
+  std::vector<std::string> exact;
 };
 
 struct InterfaceSpec {
@@ -65,8 +69,9 @@ struct TransportStep {
   int step = 0;            ///< 0: the initial state
   double t = 0;
   Index vertices = 0, elements = 0;
-  double area = 0;         ///< of {φ < 0}
-  double shift = 0;        ///< the mass correction's shift this step
+  double area = 0;         ///< of {φ < 0}, summed over the level sets
+  std::vector<double> areas;  ///< per level set
+  double shift = 0;        ///< the mass correction's largest shift this step (over the level sets)
   bool remeshed = false;
   bool moved = false;      ///< the vertices moved with the flow (moving_nodes)
   double seconds = 0;      ///< wall time since the start
@@ -74,10 +79,14 @@ struct TransportStep {
 
 struct TransportResult {
   Mesh mesh;
-  std::vector<double> phi;
+  std::vector<std::vector<double>> phi;  ///< per level set, at the vertices
   std::vector<TransportStep> history;  ///< the initial state, then one per step
-  double area_start = 0, area_end = 0, area_rel_error = 0;
-  double shape_error_l1 = -1;          ///< −1 without an exact final level set
+  double area_start = 0, area_end = 0;  ///< summed over the level sets
+  double area_rel_error = 0;            ///< the largest over the level sets
+  std::vector<double> areas_start, areas_end;
+  /// Σ over the level sets with an exact final level set; −1 when none has one
+  double shape_error_l1 = -1;
+  std::vector<double> shape_errors;     ///< per level set (−1 without an exact one)
   double vertices_mean = 0;            ///< over the steps' meshes (the initial one excluded)
   Index vertices_max = 0;
   int steps = 0, remeshes = 0;
@@ -89,8 +98,8 @@ struct TransportResult {
 
 struct TransportCallbacks {
   std::function<void(const TransportStep&)> on_step;
-  /// Called with the mesh and φ after each step (and the initial state, step 0).
-  std::function<void(const TransportStep&, const Mesh&, const std::vector<double>&)> on_state;
+  /// Called with the mesh and the level sets after each step (and the initial state, step 0).
+  std::function<void(const TransportStep&, const Mesh&, const std::vector<std::vector<double>>&)> on_state;
 };
 
 /// Runs the transport on the planar triangle mesh `start`. Throws InputError for bad
@@ -98,8 +107,8 @@ struct TransportCallbacks {
 TransportResult run_transport(const Mesh& start, const TransportSpec& transport, const InterfaceSpec& interface,
                               const TransportCallbacks& callbacks = {});
 
-/// The window metric of step 2 above for the level set φ on `mesh` at t (n_vertices * 3).
-std::vector<double> transport_window_metric(const Mesh& mesh, const std::vector<double>& phi, double t, double dt,
+/// The window metric of step 2 above for the level sets on `mesh` at t (n_vertices * 3).
+std::vector<double> transport_window_metric(const Mesh& mesh, const std::vector<std::vector<double>>& phi, double t, double dt,
                                             const TransportSpec& transport, const InterfaceSpec& interface);
 
 /// One human-readable line of a step's stats.

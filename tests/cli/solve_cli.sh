@@ -115,6 +115,22 @@ assert open(os.path.join(d, "series.pvd")).read().count("<DataSet") == 3
 PY
 expect_rc 0 "transport with --frames" "$ANISO" solve "$W/disc.json" -o "$W/disc_frames" --frames "$W/frames" -v 0
 [ "$(ls "$W/frames" | grep -c '^frame_0000[0-9][0-9].png$')" -eq 3 ] && pass "a PNG per saved step (0, 4, 8)" || fail "frames: $(ls "$W/frames")"
+printf '%s\n' '{"name": "two discs", "mesh": {"square": 10},
+  "transport": {"phi": ["sqrt((x-0.3)^2+(y-0.5)^2)-0.2", "sqrt((x-0.25)^2+(y-0.85)^2)-0.08"], "velocity": ["0.5", "0"],
+                "dt": 0.1, "t_end": 0.8, "exact": [null, "sqrt((x-0.65)^2+(y-0.85)^2)-0.08"]},
+  "interface": {"width": 0.005, "layers": 4, "hmax": 0.1, "curvature_error": 2e-5, "initial_cycles": 3}}' >"$W/discs.json"
+expect_rc 0 "transport of two level sets" "$ANISO" solve "$W/discs.json" -o "$W/discs" --json
+$PY - "$W/out" "$W/discs/phi.sol" <<'PY' && pass "two level sets: per-set areas and errors, two fields in phi.sol" || fail "two level sets: $(head -c 600 "$W/out")"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["level_sets"] == 2 and len(r["areas_start"]) == 2, r
+assert r["shape_errors_l1"][0] is None and r["shape_errors_l1"][1] < 1e-4, r["shape_errors_l1"]
+assert abs(r["shape_error_l1"] - r["shape_errors_l1"][1]) < 1e-15
+words = open(sys.argv[2]).read().split()
+i = words.index("SolAtVertices")
+assert words[i + 2] == "2", words[i:i + 5]  # two scalar fields
+PY
+bad transport_exact_count "transport.exact" '{"mesh": {"square": 4}, "transport": {"phi": ["x", "y"], "velocity": ["1", "0"], "dt": 0.1, "t_end": 1, "exact": ["x"]}, "interface": {"width": 0.1}}'
 bad transport_no_interface "interface" '{"mesh": {"square": 4}, "transport": {"phi": "x", "velocity": ["1", "0"], "dt": 0.1, "t_end": 1}}'
 bad transport_velocity_size "transport.velocity" '{"mesh": {"square": 4}, "transport": {"phi": "x", "velocity": ["1"], "dt": 0.1, "t_end": 1}, "interface": {"width": 0.1}}'
 bad transport_velocity_variable "transport.velocity\[1\]" '{"mesh": {"square": 4}, "transport": {"phi": "x", "velocity": ["1", "s"], "dt": 0.1, "t_end": 1}, "interface": {"width": 0.1}}'

@@ -17,13 +17,13 @@ namespace {
 /// A disc of radius 0.2 carried from x = 0.3 to x = 0.7 by v = (0.5, 0.1 cos(πt)).
 TransportSpec translated_disc() {
   TransportSpec t;
-  t.phi = "sqrt((x-0.3)^2+(y-0.5)^2)-0.2";
+  t.phi = {"sqrt((x-0.3)^2+(y-0.5)^2)-0.2"};
   t.velocity[0] = "0.5";
   t.velocity[1] = "0.1*cos(pi*t)";
   t.dt = 0.1;
   t.t_end = 0.8;
   // y moves by ∫0^0.8 0.1 cos(πt) dt = 0.1 sin(0.8π)/π
-  t.exact = "sqrt((x-0.7)^2+(y-0.5-0.1*sin(0.8*pi)/pi)^2)-0.2";
+  t.exact = {"sqrt((x-0.7)^2+(y-0.5-0.1*sin(0.8*pi)/pi)^2)-0.2"};
   return t;
 }
 
@@ -40,10 +40,11 @@ InterfaceSpec thin_layer() {
 TEST(TransportLoop, FollowsATranslatedDiscWithValidMeshesAtEveryStep) {
   TransportCallbacks cb;
   int states = 0;
-  cb.on_state = [&](const TransportStep& s, const Mesh& mesh, const std::vector<double>& phi) {
+  cb.on_state = [&](const TransportStep& s, const Mesh& mesh, const std::vector<std::vector<double>>& phi) {
     ASSERT_TRUE(check_mesh(mesh).ok()) << "step " << s.step << ": " << check_mesh(mesh).summary();
-    ASSERT_EQ(phi.size(), static_cast<size_t>(mesh.n_vertices()));
-    for (double f : phi) ASSERT_TRUE(std::isfinite(f)) << "step " << s.step;
+    ASSERT_EQ(phi.size(), 1u);
+    ASSERT_EQ(phi.front().size(), static_cast<size_t>(mesh.n_vertices()));
+    for (double f : phi.front()) ASSERT_TRUE(std::isfinite(f)) << "step " << s.step;
     ++states;
   };
   const TransportResult r = run_transport(square_grid(10, 10), translated_disc(), thin_layer(), cb);
@@ -87,7 +88,7 @@ TEST(TransportLoop, WithoutTheMassCorrectionTheAreaDrifts) {
 TEST(TransportLoop, MovingNodesKeepEveryMeshValidAndTheInterfaceAsWellFollowed) {
   // the single vortex, short and coarse: stretched and brought back
   TransportSpec t;
-  t.phi = "sqrt((x-0.5)^2+(y-0.75)^2)-0.15";
+  t.phi = {"sqrt((x-0.5)^2+(y-0.75)^2)-0.15"};
   t.velocity[0] = "-sin(pi*x)^2*sin(2*pi*y)*cos(pi*t)";
   t.velocity[1] = "sin(pi*y)^2*sin(2*pi*x)*cos(pi*t)";
   t.dt = 0.05;
@@ -100,7 +101,7 @@ TEST(TransportLoop, MovingNodesKeepEveryMeshValidAndTheInterfaceAsWellFollowed) 
   const TransportResult remeshed = run_transport(square_grid(10, 10), t, s);
   s.moving_nodes = true;
   TransportCallbacks cb;
-  cb.on_state = [&](const TransportStep& st, const Mesh& mesh, const std::vector<double>&) {
+  cb.on_state = [&](const TransportStep& st, const Mesh& mesh, const std::vector<std::vector<double>>&) {
     ASSERT_TRUE(check_mesh(mesh).ok()) << "step " << st.step << ": " << check_mesh(mesh).summary();
   };
   const TransportResult moved = run_transport(square_grid(10, 10), t, s, cb);
@@ -117,23 +118,47 @@ TEST(TransportLoop, MovingNodesFallBackToRemeshingWhenAMoveWouldInvert) {
   // half a turn in 10 steps about the centre, remeshing every 5: the fade is wider than the
   // domain, the walls' rows shear past inversion, and the steps remesh instead
   TransportSpec t;
-  t.phi = "sqrt((x-0.5)^2+(y-0.75)^2)-0.15";
+  t.phi = {"sqrt((x-0.5)^2+(y-0.75)^2)-0.15"};
   t.velocity[0] = "-2*pi*(y-0.5)";
   t.velocity[1] = "2*pi*(x-0.5)";
   t.dt = 0.05;
   t.t_end = 0.5;
-  t.exact = "sqrt((x-0.5)^2+(y-0.25)^2)-0.15";
+  t.exact = {"sqrt((x-0.5)^2+(y-0.25)^2)-0.15"};
   InterfaceSpec s = thin_layer();
   s.every = 5;
   s.moving_nodes = true;
   TransportCallbacks cb;
-  cb.on_state = [&](const TransportStep& st, const Mesh& mesh, const std::vector<double>&) {
+  cb.on_state = [&](const TransportStep& st, const Mesh& mesh, const std::vector<std::vector<double>>&) {
     ASSERT_TRUE(check_mesh(mesh).ok()) << "step " << st.step << ": " << check_mesh(mesh).summary();
   };
   const TransportResult r = run_transport(square_grid(10, 10), t, s, cb);
   EXPECT_GT(r.fallbacks, 0);
   EXPECT_EQ(r.remeshes, 2 + r.fallbacks);
   EXPECT_LT(r.shape_error_l1, 1e-3);
+}
+
+TEST(TransportLoop, SeveralLevelSetsAreFollowedTogether) {
+  // two discs carried apart by the same flow: each keeps its area and shape, the mesh follows both
+  TransportSpec t = translated_disc();
+  t.phi = {"sqrt((x-0.3)^2+(y-0.5)^2)-0.2", "sqrt((x-0.25)^2+(y-0.85)^2)-0.08"};
+  t.velocity[1] = "0";
+  t.exact = {"sqrt((x-0.7)^2+(y-0.5)^2)-0.2", "sqrt((x-0.65)^2+(y-0.85)^2)-0.08"};
+  const TransportResult both = run_transport(square_grid(10, 10), t, thin_layer());
+  ASSERT_EQ(both.phi.size(), 2u);
+  ASSERT_EQ(both.shape_errors.size(), 2u);
+  EXPECT_NEAR(both.areas_start[1], M_PI * 0.0064, 2e-4);
+  EXPECT_LT(both.area_rel_error, 1e-10);
+  for (double e : both.shape_errors) EXPECT_LT(e, 1e-4);
+  EXPECT_NEAR(both.shape_error_l1, both.shape_errors[0] + both.shape_errors[1], 1e-15);
+  // the small disc alone on the same mesh budget: the two-set mesh resolves it as well
+  TransportSpec one = t;
+  one.phi = {t.phi[1]};
+  one.exact = {t.exact[1]};
+  const TransportResult small = run_transport(square_grid(10, 10), one, thin_layer());
+  EXPECT_GT(both.vertices_mean, small.vertices_mean);
+  EXPECT_LT(both.shape_errors[1], 2 * small.shape_error_l1 + 1e-6);
+  t.exact = {t.exact[0]};  // one exact for two level sets
+  EXPECT_THROW(run_transport(square_grid(4, 4), t, thin_layer()), InputError);
 }
 
 TEST(TransportLoop, RefusesBadSpecifications) {
