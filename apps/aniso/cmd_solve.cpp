@@ -62,20 +62,57 @@ void write_text(OutputBatch& batch, const std::string& path, const std::string& 
   if (std::fclose(f) != 0) throw InputError(path, 0, "cannot write the file");
 }
 
-nlohmann::json transport_report(const ProblemFile& pf, const TransportResult& r) {
+/// The keys every time-dependent run reports (the names).
+nlohmann::json time_run_report(const ProblemFile& pf, int steps, double dt, int remeshes, double vertices_mean,
+                               Index vertices_max, const Mesh& last, double seconds) {
   nlohmann::json j;
   j["problem"] = pf.path;
   j["name"] = pf.name;
-  j["steps"] = r.steps;
-  j["dt"] = r.dt;
-  j["remeshes"] = r.remeshes;
+  j["steps"] = steps;
+  j["dt"] = dt;
+  j["remeshes"] = remeshes;
+  j["vertices_mean"] = vertices_mean;
+  j["vertices_max"] = vertices_max;
+  j["vertices"] = last.n_vertices();
+  j["elements"] = last.n_cells();
+  j["seconds"] = seconds;
+  return j;
+}
+
+/// A ParaView time series: OUTDIR/series/step_NNNNNN.vtu per saved step and the series.pvd index.
+class TimeSeries {
+ public:
+  TimeSeries(OutputBatch& batch, std::string outdir) : batch_(batch), outdir_(std::move(outdir)) {}
+  void add(int step, double t, const Mesh& mesh, const std::vector<NamedArray>& arrays) {
+    namespace fs = std::filesystem;
+    char name[64];
+    std::snprintf(name, sizeof name, "step_%06d.vtu", step);
+    // made once the specification has passed its checks and the first mesh exists, so that a bad
+    // problem leaves nothing behind
+    if (entries_.empty()) fs::create_directories(fs::path(outdir_) / "series");
+    write_vtu(batch_.add((fs::path(outdir_) / "series" / name).string()), mesh, arrays, {});
+    char entry[160];
+    std::snprintf(entry, sizeof entry, "<DataSet timestep=\"%.10g\" part=\"0\" file=\"series/%s\"/>\n", t, name);
+    entries_ += entry;
+  }
+  /// series.pvd, when a step was saved.
+  void write_index() {
+    if (entries_.empty()) return;
+    write_text(batch_, (std::filesystem::path(outdir_) / "series.pvd").string(),
+          "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n" + entries_ +
+              "</Collection>\n</VTKFile>\n");
+  }
+
+ private:
+  OutputBatch& batch_;
+  std::string outdir_, entries_;
+};
+
+nlohmann::json transport_report(const ProblemFile& pf, const TransportResult& r) {
+  nlohmann::json j = time_run_report(pf, r.steps, r.dt, r.remeshes, r.vertices_mean, r.vertices_max, r.mesh, r.seconds);
   j["moving_nodes"] = pf.interface.moving_nodes;
   j["moves"] = r.moves;
   j["fallbacks"] = r.fallbacks;
-  j["vertices_mean"] = r.vertices_mean;
-  j["vertices_max"] = r.vertices_max;
-  j["vertices"] = r.mesh.n_vertices();
-  j["elements"] = r.mesh.n_cells();
   j["area_start"] = r.area_start;
   j["area_end"] = r.area_end;
   j["area_rel_error"] = r.area_rel_error;
@@ -93,7 +130,6 @@ nlohmann::json transport_report(const ProblemFile& pf, const TransportResult& r)
     for (double e : r.shape_errors) errors.push_back(e >= 0 ? nlohmann::json(e) : nlohmann::json(nullptr));
     j["shape_errors_l1"] = errors;
   }
-  j["seconds"] = r.seconds;
   return j;
 }
 
@@ -136,7 +172,7 @@ int run_transport_problem(const SolveArgs& a, const ProblemFile& pf) {
     std::printf("aniso solve %s: %s, level-set transport to t = %g, step %g, remeshing every %d steps\n",
                 a.problem.c_str(), pf.name.c_str(), pf.transport->t_end, pf.transport->dt, pf.interface.every);
   OutputBatch batch;
-  std::string pvd = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
+  TimeSeries series(batch, a.outdir);
   std::string csv = "step,t,vertices,elements,area,shift,remeshed,moved,seconds\n";
   TransportCallbacks cb;
   const int last_step = static_cast<int>(std::ceil(pf.transport->t_end / pf.transport->dt - 1e-9));
@@ -155,16 +191,7 @@ int run_transport_problem(const SolveArgs& a, const ProblemFile& pf) {
     if (!saved_step(s.step, pf.save_every, last_step, !a.frames.empty())) return;
     // φ from −4ε (red, inside) to 4ε (blue): the interface's layer in the middle of the map
     if (!a.frames.empty()) write_frame(batch, a.frames, s.step, mesh, phi, -4 * pf.interface.width, 4 * pf.interface.width, "phi");
-    if (pf.save_every <= 0) return;
-    char name[64];
-    std::snprintf(name, sizeof name, "step_%06d.vtu", s.step);
-    // made once the specification has passed its checks and the first mesh exists, so that a bad
-    // problem leaves nothing behind
-    if (s.step == 0) fs::create_directories(fs::path(a.outdir) / "series");
-    write_vtu(batch.add((fs::path(a.outdir) / "series" / name).string()), mesh, phi_arrays(phis), {});
-    char entry[160];
-    std::snprintf(entry, sizeof entry, "<DataSet timestep=\"%.10g\" part=\"0\" file=\"series/%s\"/>\n", s.t, name);
-    pvd += entry;
+    if (pf.save_every > 0) series.add(s.step, s.t, mesh, phi_arrays(phis));
   };
   const TransportResult r = run_transport(pf.mesh, *pf.transport, pf.interface, cb);
   fs::create_directories(a.outdir);
@@ -180,7 +207,7 @@ int run_transport_problem(const SolveArgs& a, const ProblemFile& pf) {
   write_mesh(batch.add(stem + ".mesh"), r.mesh);
   write_medit_sol(batch.add((fs::path(a.outdir) / "phi.sol").string()), 2, phi_fields);
   write_vtu(batch.add(stem + ".vtu"), r.mesh, phi_arrays(r.phi), {});
-  if (pf.save_every > 0) write_text(batch, (fs::path(a.outdir) / "series.pvd").string(), pvd + "</Collection>\n</VTKFile>\n");
+  series.write_index();
   write_text(batch, (fs::path(a.outdir) / "history.csv").string(), csv);
   const nlohmann::json report = transport_report(pf, r);
   write_text(batch, (fs::path(a.outdir) / "report.json").string(), report.dump(2) + "\n");
@@ -208,7 +235,7 @@ int run_wave_problem(const SolveArgs& a, const ProblemFile& pf) {
                 pf.wave_adapt.every > 0 ? ("windows of " + std::to_string(pf.wave_adapt.every) + " steps").c_str()
                                         : "fixed mesh");
   OutputBatch batch;
-  std::string pvd = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
+  TimeSeries series(batch, a.outdir);
   std::string csv = "step,t,vertices,elements,energy,energy_lost,remeshed,seconds\n";
   const int last_step = static_cast<int>(std::ceil(w.t_end / w.solver.dt - 1e-9));
   WaveCallbacks cb;
@@ -228,14 +255,7 @@ int run_wave_problem(const SolveArgs& a, const ProblemFile& pf) {
       for (double x : state.u) m = std::max(m, std::fabs(x));
       write_frame(batch, a.frames, s.step, mesh, state.u, -m, m, "u");
     }
-    if (pf.save_every <= 0) return;
-    char name[64];
-    std::snprintf(name, sizeof name, "step_%06d.vtu", s.step);
-    if (s.step == 0) fs::create_directories(fs::path(a.outdir) / "series");
-    write_vtu(batch.add((fs::path(a.outdir) / "series" / name).string()), mesh, {{"u", 1, state.u}}, {});
-    char entry[160];
-    std::snprintf(entry, sizeof entry, "<DataSet timestep=\"%.10g\" part=\"0\" file=\"series/%s\"/>\n", s.t, name);
-    pvd += entry;
+    if (pf.save_every > 0) series.add(s.step, s.t, mesh, {{"u", 1, state.u}});
   };
   const WaveResult r = run_wave(pf.mesh, w, pf.wave_adapt, cb);
   double l2 = -1, reference_seconds = 0;
@@ -255,18 +275,9 @@ int run_wave_problem(const SolveArgs& a, const ProblemFile& pf) {
   write_mesh(batch.add(stem + ".mesh"), r.mesh);
   write_medit_sol(batch.add((fs::path(a.outdir) / "u.sol").string()), 2, {u});
   write_vtu(batch.add(stem + ".vtu"), r.mesh, {{"u", 1, r.state.u}}, {});
-  if (pf.save_every > 0) write_text(batch, (fs::path(a.outdir) / "series.pvd").string(), pvd + "</Collection>\n</VTKFile>\n");
+  series.write_index();
   write_text(batch, (fs::path(a.outdir) / "history.csv").string(), csv);
-  nlohmann::json j;
-  j["problem"] = pf.path;
-  j["name"] = pf.name;
-  j["steps"] = r.steps;
-  j["dt"] = r.dt;
-  j["remeshes"] = r.remeshes;
-  j["vertices_mean"] = r.vertices_mean;
-  j["vertices_max"] = r.vertices_max;
-  j["vertices"] = r.mesh.n_vertices();
-  j["elements"] = r.mesh.n_cells();
+  nlohmann::json j = time_run_report(pf, r.steps, r.dt, r.remeshes, r.vertices_mean, r.vertices_max, r.mesh, r.seconds);
   j["energy_end"] = r.energy_end;
   j["energy_lost_max"] = r.energy_lost_max;
   j["energy_lost_total"] = r.energy_lost_total;
@@ -275,7 +286,6 @@ int run_wave_problem(const SolveArgs& a, const ProblemFile& pf) {
     j["reference_vertices"] = pf.reference->n_vertices();
     j["reference_seconds"] = reference_seconds;
   }
-  j["seconds"] = r.seconds;
   write_text(batch, (fs::path(a.outdir) / "report.json").string(), j.dump(2) + "\n");
   batch.commit();
   if (a.json)
