@@ -230,7 +230,8 @@ int run_wave_problem(const SolveArgs& a, const ProblemFile& pf) {
   namespace fs = std::filesystem;
   const WaveSpec& w = *pf.wave;
   if (a.verbose >= 1 && !a.json)
-    std::printf("aniso solve %s: %s, wave equation to t = %g, step %g, %s\n", a.problem.c_str(), pf.name.c_str(), w.t_end,
+    std::printf("aniso solve %s: %s, %s equation to t = %g, step %g, %s\n", a.problem.c_str(), pf.name.c_str(),
+                w.solver.equation == TimeEquation::kHeat ? "heat" : "wave", w.t_end,
                 w.solver.dt,
                 pf.wave_adapt.every > 0 ? ("windows of " + std::to_string(pf.wave_adapt.every) + " steps").c_str()
                                         : "fixed mesh");
@@ -278,7 +279,8 @@ int run_wave_problem(const SolveArgs& a, const ProblemFile& pf) {
   series.write_index();
   write_text(batch, (fs::path(a.outdir) / "history.csv").string(), csv);
   nlohmann::json j = time_run_report(pf, r.steps, r.dt, r.remeshes, r.vertices_mean, r.vertices_max, r.mesh, r.seconds);
-  j["energy_end"] = r.energy_end;
+  j["equation"] = w.solver.equation == TimeEquation::kHeat ? "heat" : "wave";
+  j["energy_end"] = r.energy_end;  // the heat equation's is ½∫u²
   j["energy_lost_max"] = r.energy_lost_max;
   j["energy_lost_total"] = r.energy_lost_total;
   j["l2_rel_error"] = l2 >= 0 ? nlohmann::json(l2) : nlohmann::json(nullptr);

@@ -39,6 +39,8 @@ WaveSolver::WaveSolver(const Mesh& mesh, const std::string& source, const WaveOp
     throw InputError("wave: works on planar triangle meshes");
   if (!(options.dt > 0) || !std::isfinite(options.dt)) throw InputError("wave.dt: must be a positive time step");
   if (!(options.c > 0) || !std::isfinite(options.c)) throw InputError("wave.c: must be a positive speed");
+  if (!(options.mu > 0) || !std::isfinite(options.mu)) throw InputError("heat.mu: must be a positive diffusivity");
+  if (!(options.theta >= 0.5 && options.theta <= 1)) throw InputError("heat.theta: must be in [0.5, 1]");
   try {
     impl_->source = Expression::parse(source, {"t"});
   } catch (const InputError& e) {
@@ -50,7 +52,9 @@ WaveSolver::WaveSolver(const Mesh& mesh, const std::string& source, const WaveOp
   for (Index v : mesh.edges) impl_->dof[v] = kNone;
   for (Index i = 0; i < n; ++i)
     if (impl_->dof[i] != kNone) impl_->dof[i] = impl_->n_free++;
-  const double weight = options.c * options.c * options.dt * options.dt / 4;
+  // the stiffness weight of the matrix factored: Newmark's c² dt²/4, the θ-scheme's θ dt μ
+  const double weight = options.equation == TimeEquation::kWave ? options.c * options.c * options.dt * options.dt / 4
+                                                                : options.theta * options.dt * options.mu;
   impl_->subdivided.assign(mesh.n_triangles(), 0);
   impl_->rule = simplex_rule(2, 5);
   for (Index t = 0; t < mesh.n_triangles(); ++t) {
@@ -186,6 +190,10 @@ std::vector<double> WaveSolver::load(double time) const {
 void WaveSolver::step(WaveState& s) const {
   const Index n = mesh_.n_vertices();
   check_state(s, n);
+  if (options_.equation == TimeEquation::kHeat) {
+    step_heat(s);
+    return;
+  }
   const double dt = options_.dt, c2 = options_.c * options_.c;
   Eigen::VectorXd predicted(n);
   for (Index i = 0; i < n; ++i) predicted[i] = s.u[i] + dt * s.v[i] + dt * dt / 4 * s.a[i];
@@ -207,9 +215,25 @@ void WaveSolver::step(WaveState& s) const {
   s.t = t1;
 }
 
+void WaveSolver::step_heat(WaveState& s) const {
+  const Index n = mesh_.n_vertices();
+  const double dt = options_.dt, theta = options_.theta, mu = options_.mu;
+  const std::vector<double> f0 = theta < 1 ? load(s.t) : std::vector<double>(n, 0.0), f1 = load(s.t + dt);
+  const Eigen::Map<const Eigen::VectorXd> u(s.u.data(), n), load0(f0.data(), n), load1(f1.data(), n);
+  const Eigen::VectorXd rhs_full =
+      impl_->mass * u - (1 - theta) * dt * mu * (impl_->stiffness * u) + dt * (theta * load1 + (1 - theta) * load0);
+  Eigen::VectorXd rhs(impl_->n_free);
+  for (Index i = 0; i < n; ++i)
+    if (impl_->dof[i] != kNone) rhs[impl_->dof[i]] = rhs_full[i];
+  const Eigen::VectorXd next = impl_->factor.solve(rhs);
+  for (Index i = 0; i < n; ++i) s.u[i] = impl_->dof[i] != kNone ? next[impl_->dof[i]] : 0.0;
+  s.t += dt;
+}
+
 void WaveSolver::equilibrate(WaveState& s) const {
   const Index n = mesh_.n_vertices();
   check_state(s, n);
+  if (options_.equation == TimeEquation::kHeat) return;  // first order in time: u is the state
   const std::vector<double> f = load(s.t);
   const Eigen::Map<const Eigen::VectorXd> u(s.u.data(), n), load_vector(f.data(), n);
   const Eigen::VectorXd rhs_full = load_vector - options_.c * options_.c * (impl_->stiffness * u);
@@ -227,6 +251,7 @@ double WaveSolver::mass_norm2(const std::vector<double>& w) const {
 
 double WaveSolver::energy(const WaveState& s) const {
   check_state(s, mesh_.n_vertices());
+  if (options_.equation == TimeEquation::kHeat) return 0.5 * mass_norm2(s.u);
   const Eigen::Map<const Eigen::VectorXd> u(s.u.data(), static_cast<Eigen::Index>(s.u.size()));
   return 0.5 * mass_norm2(s.v) + 0.5 * options_.c * options_.c * u.dot(impl_->stiffness * u);
 }

@@ -19,6 +19,12 @@
 
 namespace aniso {
 
+/// The heat equation u_t − μΔu = f (same boundary and initial conditions) is solved by the same
+/// class with `equation = kHeat`: the θ-scheme (M + θ dt μ K) u' = (M − (1−θ) dt μ K) u +
+/// dt (θ F(t + dt) + (1−θ) F(t)) — θ = 1 backward Euler (L-stable, the default), θ = 1/2
+/// Crank–Nicolson — its "energy" being ½ uᵀMu; v and a stay zero.
+enum class TimeEquation { kWave, kHeat };
+
 /// The state at time t: displacement, velocity, acceleration at every vertex.
 struct WaveState {
   double t = 0;
@@ -26,7 +32,10 @@ struct WaveState {
 };
 
 struct WaveOptions {
+  TimeEquation equation = TimeEquation::kWave;
   double c = 1;           ///< wave speed
+  double mu = 1;          ///< diffusivity (heat)
+  double theta = 1;       ///< θ in [1/2, 1] (heat)
   double dt = 0;          ///< time step (> 0)
   /// Triangles larger than this (longest edge) integrate the source adaptively — the 7-point rule
   /// on the triangle against the same on its four halves, halving again (up to 4 levels, 256
@@ -54,7 +63,7 @@ class WaveSolver {
   void equilibrate(WaveState& s) const;
   /// The load vector F_i = ∫ f(·, time) λ_i (n_vertices; Σ F_i = ∫ f).
   std::vector<double> load(double time) const;
-  /// ½ vᵀMv + ½ c² uᵀKu.
+  /// ½ vᵀMv + ½ c² uᵀKu (heat: ½ uᵀMu).
   double energy(const WaveState& s) const;
   /// ∫ w² (the P1 mass norm squared) of a vertex field.
   double mass_norm2(const std::vector<double>& w) const;
@@ -62,6 +71,7 @@ class WaveSolver {
 
  private:
   static constexpr int kMaxSourceDepth = 4;
+  void step_heat(WaveState& s) const;
   /// Adds ∫ f λ_i over a piece of triangle v to moments; returns ∫ f over it.
   double integrate_source(const Index* v, const double (*corner)[3], double area, int depth, double tolerance,
                           double* moments) const;

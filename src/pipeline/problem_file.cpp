@@ -266,24 +266,34 @@ void read_transport_problem(const Reader& r, const json& j, ProblemFile& pf) {
 
 /// The wave problem's sections (the mesh is read already).
 void read_wave_problem(const Reader& r, const json& j, ProblemFile& pf) {
-  r.only_keys(j, "", {"name", "mesh", "wave", "adapt", "reference", "output"});
-  if (pf.mesh.dim != 2 || pf.mesh.n_tetrahedra() > 0) r.fail("mesh", "the wave equation works on planar triangle meshes");
-  const json& w = j["wave"];
-  if (!w.is_object()) r.fail("wave", "expected an object");
-  r.only_keys(w, "wave", {"c", "f", "dt", "t_end", "source_resolution"});
+  const bool heat = j.contains("heat");
+  const std::string section = heat ? "heat" : "wave";
+  r.only_keys(j, "", {"name", "mesh", section, "adapt", "reference", "output"});
+  if (pf.mesh.dim != 2 || pf.mesh.n_tetrahedra() > 0)
+    r.fail("mesh", "the " + section + " equation works on planar triangle meshes");
+  const json& w = j[section];
+  if (!w.is_object()) r.fail(section, "expected an object");
+  if (heat) r.only_keys(w, section, {"mu", "theta", "f", "dt", "t_end", "source_resolution"});
+  else r.only_keys(w, section, {"c", "f", "dt", "t_end", "source_resolution"});
   for (const char* key : {"f", "dt", "t_end"})
-    if (!w.contains(key)) r.fail(std::string("wave.") + key, "missing");
+    if (!w.contains(key)) r.fail(section + "." + key, "missing");
   WaveSpec spec;
-  spec.f = expression_text(r, w["f"], "wave.f", {"t"});
-  spec.solver.dt = r.number(w["dt"], "wave.dt");
-  spec.t_end = r.number(w["t_end"], "wave.t_end");
+  spec.solver.equation = heat ? TimeEquation::kHeat : TimeEquation::kWave;
+  spec.f = expression_text(r, w["f"], section + ".f", {"t"});
+  spec.solver.dt = r.number(w["dt"], section + ".dt");
+  spec.t_end = r.number(w["t_end"], section + ".t_end");
   if (w.contains("c")) spec.solver.c = r.number(w["c"], "wave.c");
-  if (w.contains("source_resolution")) spec.solver.source_resolution = r.number(w["source_resolution"], "wave.source_resolution");
-  if (!(spec.solver.dt > 0)) r.fail("wave.dt", "must be positive");
-  if (!(spec.t_end > 0)) r.fail("wave.t_end", "must be positive");
-  if (spec.t_end / spec.solver.dt > 1e6) r.fail("wave.dt", "more than a million steps to t_end");
+  if (w.contains("mu")) spec.solver.mu = r.number(w["mu"], "heat.mu");
+  if (w.contains("theta")) spec.solver.theta = r.number(w["theta"], "heat.theta");
+  if (w.contains("source_resolution"))
+    spec.solver.source_resolution = r.number(w["source_resolution"], section + ".source_resolution");
+  if (!(spec.solver.dt > 0)) r.fail(section + ".dt", "must be positive");
+  if (!(spec.t_end > 0)) r.fail(section + ".t_end", "must be positive");
+  if (spec.t_end / spec.solver.dt > 1e6) r.fail(section + ".dt", "more than a million steps to t_end");
   if (!(spec.solver.c > 0)) r.fail("wave.c", "must be positive");
-  if (spec.solver.source_resolution < 0) r.fail("wave.source_resolution", "must not be negative");
+  if (!(spec.solver.mu > 0)) r.fail("heat.mu", "must be positive");
+  if (!(spec.solver.theta >= 0.5 && spec.solver.theta <= 1)) r.fail("heat.theta", "expected a number in [0.5, 1]");
+  if (spec.solver.source_resolution < 0) r.fail(section + ".source_resolution", "must not be negative");
   pf.wave = spec;
   WaveAdaptSpec& a = pf.wave_adapt;
   if (j.contains("adapt")) {
@@ -345,8 +355,9 @@ ProblemFile read_problem_file(const std::string& path) {
   }
   const Reader r(path);
   if (!j.is_object()) r.fail("(top)", "expected a JSON object");
-  const bool transport = j.contains("transport"), wave = j.contains("wave");
+  const bool transport = j.contains("transport"), wave = j.contains("wave") || j.contains("heat");
   if (transport && wave) r.fail("wave", "a problem is a transport or a wave equation, not both");
+  if (j.contains("wave") && j.contains("heat")) r.fail("heat", "a problem is a wave or a heat equation, not both");
   if (!transport && !wave) r.only_keys(j, "", {"name", "mesh", "equation", "boundary", "supg", "adapt", "exact"});
   ProblemFile pf;
   pf.path = path;

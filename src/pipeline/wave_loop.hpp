@@ -1,6 +1,6 @@
 #pragma once
-/// Time-dependent adaptation for the wave equation (issue 16): `aniso solve` on a problem file
-/// with a "wave" section.
+/// Time-dependent adaptation for the wave equation, and the heat equation (issue 16): `aniso
+/// solve` on a problem file with a "wave" or "heat" section (the solver's TimeEquation).
 ///
 /// Windows of `every` steps. At the start of a window (state (u, v, a) at t on mesh M):
 ///   1. predict: the window's steps solved on M, the Hessian of u recovered at each;

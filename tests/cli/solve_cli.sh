@@ -156,6 +156,18 @@ assert r["energy_end"] > 0
 for f in ["solution.mesh", "u.sol", "solution.vtu", "history.csv", "report.json", "series.pvd", "series/step_000020.vtu"]:
     assert os.path.getsize(os.path.join(sys.argv[2], f)) > 0, f
 PY
+printf '%s\n' '{"mesh": {"square": 10}, "heat": {"mu": 0.01, "f": "exp(-((x-0.3-t)^2+(y-0.5)^2)/0.001)", "dt": 0.02, "t_end": 0.2},
+  "adapt": {"every": 5, "target": 800, "hmax": 0.1}}' >"$W/heat.json"
+expect_rc 0 "heat, 10 steps in windows of 5" "$ANISO" solve "$W/heat.json" -o "$W/heat" --json
+$PY - "$W/out" <<'PY' && pass "heat report: the heat equation, remeshed twice, energy reported" || fail "heat report: $(head -c 600 "$W/out")"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["equation"] == "heat" and r["steps"] == 10 and r["remeshes"] == 2, r
+assert r["energy_end"] > 0 and r["l2_rel_error"] is None
+PY
+bad heat_theta "heat.theta" '{"mesh": {"square": 4}, "heat": {"f": "0", "dt": 0.1, "t_end": 1, "theta": 0.2}}'
+bad heat_and_wave "not both" '{"mesh": {"square": 4}, "heat": {"f": "0", "dt": 0.1, "t_end": 1}, "wave": {"f": "0", "dt": 0.1, "t_end": 1}}'
+bad heat_with_c "heat.c" '{"mesh": {"square": 4}, "heat": {"f": "0", "dt": 0.1, "t_end": 1, "c": 1}}'
 bad wave_no_f "wave.f" '{"mesh": {"square": 4}, "wave": {"dt": 0.1, "t_end": 1}}'
 bad wave_and_transport "not both" '{"mesh": {"square": 4}, "wave": {"f": "0", "dt": 0.1, "t_end": 1}, "transport": {}}'
 bad wave_bad_adapt_key "adapt.cycles" '{"mesh": {"square": 4}, "wave": {"f": "0", "dt": 0.1, "t_end": 1}, "adapt": {"cycles": 3}}'

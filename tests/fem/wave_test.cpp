@@ -72,6 +72,51 @@ TEST(WaveSolver, FindsANarrowSourceBetweenTheQuadraturePointsOfACoarseMesh) {
   EXPECT_GT(std::fabs(mass_coarse - 1.0), 0.3) << mass_coarse;  // what the adaptive rule is for
 }
 
+TEST(HeatSolver, ConvergesAtTheSchemesOrderOnAManufacturedSolution) {
+  // u = t sin(πx) sin(πy), u(0) = 0: f = u_t − μΔu = (1 + 2π²μ t) sin(πx) sin(πy)
+  for (const double theta : {1.0, 0.5}) {
+    double previous = 0;
+    for (int n : {8, 16, 32}) {
+      const Mesh m = square_grid(n, n);
+      WaveOptions o;
+      o.equation = TimeEquation::kHeat;
+      o.mu = 0.1;
+      o.theta = theta;
+      o.dt = 0.8 / n;
+      const WaveSolver solver(m, "(1 + 2*pi^2*0.1*t) * sin(pi*x)*sin(pi*y)", o);
+      WaveState s = solver.rest();
+      while (s.t < 1 - 1e-12) solver.step(s);
+      std::vector<double> e(m.n_vertices());
+      for (Index i = 0; i < m.n_vertices(); ++i)
+        e[i] = s.u[i] - s.t * std::sin(M_PI * m.point(i)[0]) * std::sin(M_PI * m.point(i)[1]);
+      const double error = std::sqrt(solver.mass_norm2(e));
+      if (previous > 0) {
+        // backward Euler: first order in dt (ratio 2); Crank–Nicolson: second (ratio 4)
+        EXPECT_GT(previous / error, theta == 1.0 ? 1.7 : 3.3) << "theta " << theta << " n " << n;
+      }
+      previous = error;
+    }
+  }
+}
+
+TEST(HeatSolver, DecaysWithoutSource) {
+  const Mesh m = square_grid(12, 12);
+  WaveOptions o;
+  o.equation = TimeEquation::kHeat;
+  o.dt = 0.01;
+  const WaveSolver solver(m, "(t < 0.05 ? 1 : 0) * exp(-((x-0.5)^2+(y-0.5)^2)/0.01)", o);
+  WaveState s = solver.rest();
+  for (int k = 0; k < 5; ++k) solver.step(s);
+  double previous = solver.energy(s);
+  for (int k = 0; k < 20; ++k) {
+    solver.step(s);
+    EXPECT_LT(solver.energy(s), previous) << k;
+    previous = solver.energy(s);
+  }
+  o.theta = 0.3;
+  EXPECT_THROW(WaveSolver(m, "0", o), InputError);
+}
+
 TEST(WaveSolver, RefusesBadInput) {
   const Mesh m = square_grid(2, 2);
   WaveOptions o;
