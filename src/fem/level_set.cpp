@@ -90,15 +90,22 @@ double negative_fraction(double a, double b, double c) {
   return a < 0 ? corner : 1.0 - corner;
 }
 
-double enclosed_area(const Mesh& mesh, const std::vector<double>& phi) {
-  check_size(mesh, phi, "enclosed_area");
+namespace {
+/// The area of {φ + offset < 0}: enclosed_area, and the mass correction's trial shifts.
+double area_below(const Mesh& mesh, const std::vector<double>& phi, double offset) {
   double area = 0;
   for (Index t = 0; t < mesh.n_triangles(); ++t) {
     const Index* v = &mesh.triangles[3 * static_cast<size_t>(t)];
-    const double f = negative_fraction(phi[v[0]], phi[v[1]], phi[v[2]]);
+    const double f = negative_fraction(phi[v[0]] + offset, phi[v[1]] + offset, phi[v[2]] + offset);
     if (f > 0) area += f * triangle_area(mesh, t);
   }
   return area;
+}
+}  // namespace
+
+double enclosed_area(const Mesh& mesh, const std::vector<double>& phi) {
+  check_size(mesh, phi, "enclosed_area");
+  return area_below(mesh, phi, 0.0);
 }
 
 std::vector<double> zero_segments(const Mesh& mesh, const std::vector<double>& phi) {
@@ -188,15 +195,7 @@ Index redistance(const Mesh& mesh, std::vector<double>& phi, double band) {
 
 double shift_to_area(const Mesh& mesh, std::vector<double>& phi, double area, double band) {
   check_size(mesh, phi, "shift_to_area");
-  auto area_at = [&](double c) {
-    double a = 0;
-    for (Index t = 0; t < mesh.n_triangles(); ++t) {
-      const Index* v = &mesh.triangles[3 * static_cast<size_t>(t)];
-      const double f = negative_fraction(phi[v[0]] + c, phi[v[1]] + c, phi[v[2]] + c);
-      if (f > 0) a += f * triangle_area(mesh, t);
-    }
-    return a;
-  };
+  auto area_at = [&](double c) { return area_below(mesh, phi, c); };
   // the area decreases as c grows (φ + c < 0 on a smaller set)
   double below = -band, above = band;
   if (!(area_at(below) >= area && area_at(above) <= area)) return 0.0;

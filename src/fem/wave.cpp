@@ -20,7 +20,6 @@ struct WaveSolver::Impl {
   mutable Expression source;
   QuadratureRule rule;
   std::vector<char> subdivided;  // per triangle: the adaptive rule
-  bool any_subdivided = false;
   Index n_free = 0;
 };
 
@@ -75,7 +74,6 @@ WaveSolver::WaveSolver(const Mesh& mesh, const std::string& source, const WaveOp
     for (int i = 0; i < 3; ++i)
       longest = std::max(longest, std::hypot(p[(i + 1) % 3][0] - p[i][0], p[(i + 1) % 3][1] - p[i][1]));
     impl_->subdivided[t] = options.source_resolution > 0 && longest > options.source_resolution;
-    impl_->any_subdivided = impl_->any_subdivided || impl_->subdivided[t];
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
         const double mij = area / 12 * (i == j ? 2 : 1);
@@ -169,19 +167,26 @@ WaveState WaveSolver::rest(double t) const {
 std::vector<double> WaveSolver::load(double time) const {
   std::vector<double> load(mesh_.n_vertices(), 0.0);
   impl_->source.set("t", time);
-  // the scale of the source (∫|f| by the 7-point rule): the adaptive rule's tolerance is a
-  // fraction of it, so that the far field, where f is 1e-174 and of no account, is not refined
+  // the 7-point rule on every triangle first: the source's scale ∫|f|, of which the adaptive
+  // rule's tolerance is a fraction (so that the far field, where f is 1e-174 and of no account,
+  // is not refined), and the load of the triangles that need no more
   const double corners[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   double scale = 0;
-  for (Index t = 0; t < mesh_.n_triangles() && impl_->any_subdivided; ++t) {
-    double m[3] = {0, 0, 0};
-    scale += std::fabs(integrate_source(&mesh_.triangles[3 * static_cast<size_t>(t)], corners, triangle_area(mesh_, t), 0, 0, m));
-  }
-  const double tolerance = 1e-7 * scale / mesh_.n_triangles();
+  std::vector<Index> refine;
   for (Index t = 0; t < mesh_.n_triangles(); ++t) {
     const Index* v = &mesh_.triangles[3 * static_cast<size_t>(t)];
+    double m[3] = {0, 0, 0};
+    scale += std::fabs(integrate_source(v, corners, triangle_area(mesh_, t), 0, 0, m));
+    if (impl_->subdivided[t])
+      refine.push_back(t);
+    else
+      for (int i = 0; i < 3; ++i) load[v[i]] += m[i];
+  }
+  const double tolerance = 1e-7 * scale / mesh_.n_triangles();
+  for (Index t : refine) {
+    const Index* v = &mesh_.triangles[3 * static_cast<size_t>(t)];
     double moments[3] = {0, 0, 0};
-    integrate_source(v, corners, triangle_area(mesh_, t), impl_->subdivided[t] ? kMaxSourceDepth : 0, tolerance, moments);
+    integrate_source(v, corners, triangle_area(mesh_, t), kMaxSourceDepth, tolerance, moments);
     for (int i = 0; i < 3; ++i) load[v[i]] += moments[i];
   }
   return load;

@@ -191,11 +191,13 @@ void check_specs(const Mesh& mesh, const TransportSpec& t, const InterfaceSpec& 
 
 }  // namespace
 
-std::vector<double> transport_window_metric(const Mesh& mesh, const std::vector<std::vector<double>>& phis, double t, double dt,
-                                            const TransportSpec& transport, const InterfaceSpec& interface) {
-  const InterfaceSpec spec = resolved(interface, mesh, transport);
-  const VelocityField v(transport.velocity[0], transport.velocity[1]);
-  const P1Interpolator here(mesh);
+namespace {
+/// The window metric on the mesh of `here` (located once for the prediction and, in the loop,
+/// for the step that follows), `spec` resolved.
+std::vector<double> window_metric(const P1Interpolator& here, const std::vector<std::vector<double>>& phis, double t,
+                                  double dt, const TransportSpec& transport, const InterfaceSpec& spec,
+                                  const VelocityField& v) {
+  const Mesh& mesh = here.mesh();
   std::vector<double> window;
   // with moving nodes the refined band travels with the interface: one step ahead is enough
   const int ahead = spec.moving_nodes ? 1 : std::max(1, spec.every);
@@ -207,6 +209,13 @@ std::vector<double> transport_window_metric(const Mesh& mesh, const std::vector<
       window = window.empty() ? std::move(m) : intersect_metric_fields(2, window, m);
     }
   return window;
+}
+}  // namespace
+
+std::vector<double> transport_window_metric(const Mesh& mesh, const std::vector<std::vector<double>>& phis, double t, double dt,
+                                            const TransportSpec& transport, const InterfaceSpec& interface) {
+  const VelocityField v(transport.velocity[0], transport.velocity[1]);
+  return window_metric(P1Interpolator(mesh), phis, t, dt, transport, resolved(interface, mesh, transport), v);
 }
 
 TransportResult run_transport(const Mesh& start, const TransportSpec& transport, const InterfaceSpec& interface,
@@ -280,7 +289,7 @@ TransportResult run_transport(const Mesh& start, const TransportSpec& transport,
     }
     if (remesh) {
       const P1Interpolator old_mesh(mesh);
-      Mesh next = adapt_to(mesh, transport_window_metric(mesh, phi, t, tr.dt, tr, spec), spec);
+      Mesh next = adapt_to(mesh, window_metric(old_mesh, phi, t, tr.dt, tr, spec, velocity), spec);
       for (std::vector<double>& f : phi) f = characteristics_step(old_mesh, f, next.xyz, velocity, t, tr.dt, tr.substeps);
       mesh = std::move(next);  // old_mesh refers to the old storage until here only
       ++res.remeshes;

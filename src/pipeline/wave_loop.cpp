@@ -7,6 +7,7 @@
 #include "adapt/adapt_to_metric.hpp"
 #include "core/error.hpp"
 #include "core/timer.hpp"
+#include "fem/norms.hpp"
 #include "fem/transfer.hpp"
 #include "mesh/measure.hpp"
 #include "metric/eigen.hpp"
@@ -31,13 +32,12 @@ void check_specs(const Mesh& mesh, const WaveSpec& w, const WaveAdaptSpec& a) {
   if (a.predict_every < 1) throw InputError("adapt.predict_every: must be at least 1");
 }
 
-/// |H| of u at every vertex (stride 3), eigenvalues floored at `floor` so that intersections stay
-/// defined where u is flat.
-std::vector<double> absolute_hessians(const Mesh& mesh, const std::vector<double>& u, double floor) {
+/// |H| of u at every vertex (stride 3).
+std::vector<double> absolute_hessians(const Mesh& mesh, const std::vector<double>& u) {
   const RecoveredDerivatives d = recover_derivatives(mesh, u);
   std::vector<double> h(d.hessian.size());
   for (Index i = 0; i < mesh.n_vertices(); ++i)
-    sym_apply(Sym2::load(&d.hessian[3 * static_cast<size_t>(i)]), [&](double l) { return std::max(std::fabs(l), floor); })
+    sym_apply(Sym2::load(&d.hessian[3 * static_cast<size_t>(i)]), [](double l) { return std::fabs(l); })
         .store(&h[3 * static_cast<size_t>(i)]);
   return h;
 }
@@ -63,7 +63,7 @@ std::vector<double> window_metric(const WaveSolver& solver, WaveState state, int
   double scale = 0;
   std::vector<std::vector<double>> hessians;
   for (const std::vector<double>& u : fields) {
-    hessians.push_back(absolute_hessians(mesh, u, 0.0));
+    hessians.push_back(absolute_hessians(mesh, u));
     scale = std::max(scale, largest_entry(hessians.back()));
   }
   const double floor = scale > 0 ? 1e-12 * scale : 1e-300;
@@ -218,24 +218,11 @@ WaveResult run_wave(const Mesh& start, const WaveSpec& wave, const WaveAdaptSpec
 
 double relative_l2_difference(const Mesh& mesh, const std::vector<double>& u, const Mesh& reference,
                               const std::vector<double>& u_reference) {
-  const std::vector<double> here = transfer_p1(mesh, u, 1, reference);
-  double diff = 0, norm = 0;
-  // ∫ w² of a P1 field w on each triangle: |T|/12 (Σ w_i² + (Σ w_i)²)
-  for (Index t = 0; t < reference.n_triangles(); ++t) {
-    const Index* v = &reference.triangles[3 * static_cast<size_t>(t)];
-    double sd = 0, sd2 = 0, sr = 0, sr2 = 0;
-    for (int i = 0; i < 3; ++i) {
-      const double d = here[v[i]] - u_reference[v[i]], r = u_reference[v[i]];
-      sd += d;
-      sd2 += d * d;
-      sr += r;
-      sr2 += r * r;
-    }
-    const double a = triangle_area(reference, t) / 12;
-    diff += a * (sd2 + sd * sd);
-    norm += a * (sr2 + sr * sr);
-  }
-  return norm > 0 ? std::sqrt(diff / norm) : std::sqrt(diff);
+  // the same integration as `aniso compare --reference` (fem/norms.hpp), so that the report and
+  // the benchmark's figures agree
+  const double diff = p1_error_vs_p1(mesh, u, reference, u_reference).l2;
+  const double norm = p1_error(reference, u_reference, [](const double*) { return 0.0; }, PointGradient{}).l2;
+  return norm > 0 ? diff / norm : diff;
 }
 
 }  // namespace aniso
