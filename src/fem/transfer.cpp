@@ -145,36 +145,36 @@ std::vector<Index> positively_oriented_tetrahedra(const Mesh& mesh, const std::s
   return tets;
 }
 
-namespace {
+TetInterpolator::TetInterpolator(const Mesh& mesh)
+    : mesh_(mesh), tets_(positively_oriented_tetrahedra(mesh, "P1 interpolation")), locator_(mesh.xyz, tets_) {}
 
-/// The tetrahedral transfer: the same walk-in-Hilbert-order scheme with the 3D locator. The
-/// locator needs positively oriented tetrahedra; a mesh read from a file may have either
-/// orientation, so a negative one is reordered in a copy (the values are per vertex, unaffected).
-std::vector<double> transfer_tets(const Mesh& from, const std::vector<double>& values, int ncomp, const Mesh& to,
-                                  const TransferOptions& options, TransferStats* stats) {
-  const char* who = "P1 transfer";
-  if (to.dim != 3 || to.xyz.size() != static_cast<size_t>(to.n_vertices()) * 3)
-    throw InputError(std::string(who) + ": the target of a tetrahedral transfer must have 3 coordinates per vertex");
-  const std::vector<Index> tets = positively_oriented_tetrahedra(from, who);
-  const TetLocator locator(from.xyz, tets);
-  const size_t n = static_cast<size_t>(to.n_vertices());
+/// The same walk-in-Hilbert-order scheme as the planar interpolation, with the 3D locator.
+std::vector<double> TetInterpolator::interpolate(const std::vector<double>& values, int ncomp,
+                                                 const std::vector<double>& points, const TransferOptions& options,
+                                                 TransferStats* stats) const {
+  if (ncomp < 1) throw InputError("P1 transfer: ncomp = " + std::to_string(ncomp) + " must be >= 1");
+  if (values.size() != static_cast<size_t>(mesh_.n_vertices()) * ncomp)
+    throw InputError("P1 transfer: " + std::to_string(values.size()) + " values for " +
+                     std::to_string(mesh_.n_vertices()) + " vertices with " + std::to_string(ncomp) + " components");
+  if (points.size() % 3 != 0) throw InputError("P1 transfer: the number of point coordinates is not a multiple of 3");
+  const size_t n = points.size() / 3;
   std::vector<Index> order;
-  if (options.order == PointOrder::kHilbert) order = hilbert_order_3d(to.xyz.data(), to.n_vertices());
+  if (options.order == PointOrder::kHilbert) order = hilbert_order_3d(points.data(), static_cast<Index>(n));
   TransferStats st;
   st.n_points = static_cast<Index>(n);
   std::vector<double> out(n * ncomp);
   Index hint = kNone;
   for (size_t k = 0; k < n; ++k) {
     const size_t i = order.empty() ? k : static_cast<size_t>(order[k]);
-    const double* p = &to.xyz[3 * i];
-    const TetLocation loc = locator.locate(p, hint);
+    const double* p = &points[3 * i];
+    const TetLocation loc = locator_.locate(p, hint);
     ANISO_CHECK(loc.tet != kNone, "P1 transfer: point location failed");
     hint = loc.tet;
-    const Index* tet = &tets[4 * static_cast<size_t>(loc.tet)];
+    const Index* tet = &tets_[4 * static_cast<size_t>(loc.tet)];
     if (!loc.inside) {
       double q[3] = {0, 0, 0};
       for (int j = 0; j < 4; ++j)
-        for (int a = 0; a < 3; ++a) q[a] += loc.bary[j] * from.point(tet[j])[a];
+        for (int a = 0; a < 3; ++a) q[a] += loc.bary[j] * mesh_.point(tet[j])[a];
       ++st.n_outside;
       st.max_outside_distance = std::max(st.max_outside_distance, std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]));
     }
@@ -188,16 +188,12 @@ std::vector<double> transfer_tets(const Mesh& from, const std::vector<double>& v
   return out;
 }
 
-}  // namespace
-
 std::vector<double> transfer_p1(const Mesh& from, const std::vector<double>& values, int ncomp, const Mesh& to,
                                 const TransferOptions& options, TransferStats* stats) {
   if (fem_detail::fem_dimension(from, "P1 transfer") == 3) {
-    if (ncomp < 1) throw InputError("P1 transfer: ncomp = " + std::to_string(ncomp) + " must be >= 1");
-    if (values.size() != static_cast<size_t>(from.n_vertices()) * ncomp)
-      throw InputError("P1 transfer: " + std::to_string(values.size()) + " values for " +
-                       std::to_string(from.n_vertices()) + " vertices with " + std::to_string(ncomp) + " components");
-    return transfer_tets(from, values, ncomp, to, options, stats);
+    if (to.dim != 3 || to.xyz.size() != static_cast<size_t>(to.n_vertices()) * 3)
+      throw InputError("P1 transfer: the target of a tetrahedral transfer must have 3 coordinates per vertex");
+    return TetInterpolator(from).interpolate(values, ncomp, to.xyz, options, stats);
   }
   if (to.dim != 2) throw InputError("P1 transfer: the target mesh must be planar (dim 2), got dim " + std::to_string(to.dim));
   if (to.xyz.size() != static_cast<size_t>(to.n_vertices()) * 2)

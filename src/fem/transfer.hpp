@@ -16,6 +16,7 @@
 
 #include "core/types.hpp"
 #include "mesh/locate.hpp"
+#include "mesh/locate_3d.hpp"
 #include "mesh/mesh.hpp"
 
 namespace aniso {
@@ -64,6 +65,28 @@ class P1Interpolator {
  private:
   const Mesh& mesh_;
   TriangleLocator locator_;
+};
+
+/// The 3D counterpart of P1Interpolator: P1 fields of a tetrahedral mesh at arbitrary points
+/// (stride 3), located by TetLocator (its own positively oriented copy of the tetrahedra, so a
+/// mesh of either orientation will do). `mesh` must outlive the interpolator.
+class TetInterpolator {
+ public:
+  /// Throws InputError unless `mesh` is a valid tetrahedral mesh without degenerate cells.
+  explicit TetInterpolator(const Mesh& mesh);
+  TetInterpolator(const TetInterpolator&) = delete;  // the locator refers to tets_
+  TetInterpolator& operator=(const TetInterpolator&) = delete;
+
+  /// values (n_vertices * ncomp) at `points` (stride 3) → n_points * ncomp, per `options`.
+  std::vector<double> interpolate(const std::vector<double>& values, int ncomp, const std::vector<double>& points,
+                                  const TransferOptions& options = {}, TransferStats* stats = nullptr) const;
+
+  const Mesh& mesh() const { return mesh_; }
+
+ private:
+  const Mesh& mesh_;
+  std::vector<Index> tets_;
+  TetLocator locator_;
 };
 
 /// The tetrahedra of `mesh` (checked as the fem layer checks, InputError naming `who`), each

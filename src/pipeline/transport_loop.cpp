@@ -250,7 +250,7 @@ TransportResult run_transport(const Mesh& start, const TransportSpec& transport,
       mesh = adapt_to(mesh, std::move(metric), spec);
     }
   std::vector<std::vector<double>> phi = sample_all(mesh);
-  for (const std::vector<double>& f : phi) res.areas_start.push_back(enclosed_area(mesh, f));
+  for (const std::vector<double>& f : phi) res.areas_start.push_back(enclosed_measure(mesh, f));
 
   auto record = [&](int step, double t, bool remeshed, bool moved, double shift) {
     TransportStep s;
@@ -259,7 +259,7 @@ TransportResult run_transport(const Mesh& start, const TransportSpec& transport,
     s.vertices = mesh.n_vertices();
     s.elements = mesh.n_triangles();
     for (const std::vector<double>& f : phi) {
-      s.areas.push_back(enclosed_area(mesh, f));
+      s.areas.push_back(enclosed_measure(mesh, f));
       s.area += s.areas.back();
     }
     s.shift = shift;

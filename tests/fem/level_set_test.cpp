@@ -37,16 +37,16 @@ TEST(NegativeFraction, CornersEdgesAndSigns) {
 TEST(EnclosedArea, ExactForLinearLevelSets) {
   const Mesh m = square_grid(7, 5);
   // x + 0.5y < 0.6: a trapezoid of area ∫0^1 (0.6 − 0.5y) dy = 0.35, cut through cells at angles
-  EXPECT_NEAR(enclosed_area(m, sample(m, "x + 0.5*y - 0.6")), 0.35, 1e-14);
-  EXPECT_NEAR(enclosed_area(m, sample(m, "-1")), 1.0, 1e-14);
-  EXPECT_EQ(enclosed_area(m, sample(m, "1")), 0.0);
+  EXPECT_NEAR(enclosed_measure(m, sample(m, "x + 0.5*y - 0.6")), 0.35, 1e-14);
+  EXPECT_NEAR(enclosed_measure(m, sample(m, "-1")), 1.0, 1e-14);
+  EXPECT_EQ(enclosed_measure(m, sample(m, "1")), 0.0);
 }
 
 TEST(EnclosedArea, ConvergesOnADiscAtSecondOrder) {
   double previous = 0;
   for (int n : {20, 40, 80}) {
     const Mesh m = square_grid(n, n);
-    const double error = std::fabs(enclosed_area(m, sample(m, "sqrt((x-0.5)^2+(y-0.5)^2)-0.3")) - M_PI * 0.09);
+    const double error = std::fabs(enclosed_measure(m, sample(m, "sqrt((x-0.5)^2+(y-0.5)^2)-0.3")) - M_PI * 0.09);
     if (previous > 0) {
       EXPECT_LT(error, previous / 3) << n;
     }
@@ -75,7 +75,7 @@ TEST(Redistance, MakesADistanceOfAScaledLevelSetWithoutMovingAStraightInterface)
   EXPECT_GT(checked, 100);
   // the area moves only where the line meets the sides (the distance to the segment's end bends
   // the zero set in the two cut triangles there): 6.5e-6 of 0.32
-  EXPECT_NEAR(enclosed_area(m, phi), enclosed_area(m, before), 1e-5);
+  EXPECT_NEAR(enclosed_measure(m, phi), enclosed_measure(m, before), 1e-5);
 }
 
 TEST(Redistance, OfACircleIsTheDistanceToItsPolygon) {
@@ -97,11 +97,11 @@ TEST(Redistance, OfACircleIsTheDistanceToItsPolygon) {
 TEST(ShiftToArea, RestoresTheAreaByAUniformShift) {
   const Mesh m = square_grid(30, 30);
   std::vector<double> phi = sample(m, "sqrt((x-0.5)^2+(y-0.5)^2)-0.3");
-  const double target = enclosed_area(m, phi);
+  const double target = enclosed_measure(m, phi);
   std::vector<double> shrunk = sample(m, "sqrt((x-0.5)^2+(y-0.5)^2)-0.28");
   const double c = shift_to_area(m, shrunk, target, 0.1);
   EXPECT_NEAR(c, -0.02, 2e-3);  // the radius given back
-  EXPECT_NEAR(enclosed_area(m, shrunk), target, 1e-12 * target + 1e-15);
+  EXPECT_NEAR(enclosed_measure(m, shrunk), target, 1e-12 * target + 1e-15);
   std::vector<double> empty = sample(m, "1");
   EXPECT_EQ(shift_to_area(m, empty, target, 0.1), 0.0);  // out of reach: left as it is
   EXPECT_EQ(empty[0], 1.0);
