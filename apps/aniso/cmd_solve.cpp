@@ -171,6 +171,8 @@ int run_transport_problem(const SolveArgs& a, const ProblemFile& pf) {
   if (a.verbose >= 1 && !a.json)
     std::printf("aniso solve %s: %s, level-set transport to t = %g, step %g, remeshing every %d steps\n",
                 a.problem.c_str(), pf.name.c_str(), pf.transport->t_end, pf.transport->dt, pf.interface.every);
+  if (!a.frames.empty() && pf.mesh.dim == 3)
+    throw InputError("--frames: pictures are of planar meshes (save the series with output.save_every for ParaView)");
   OutputBatch batch;
   TimeSeries series(batch, a.outdir);
   std::string csv = "step,t,vertices,elements,area,shift,remeshed,moved,seconds\n";
@@ -205,7 +207,7 @@ int run_transport_problem(const SolveArgs& a, const ProblemFile& pf) {
     phi_fields.push_back(std::move(phi));
   }
   write_mesh(batch.add(stem + ".mesh"), r.mesh);
-  write_medit_sol(batch.add((fs::path(a.outdir) / "phi.sol").string()), 2, phi_fields);
+  write_medit_sol(batch.add((fs::path(a.outdir) / "phi.sol").string()), r.mesh.dim, phi_fields);
   write_vtu(batch.add(stem + ".vtu"), r.mesh, phi_arrays(r.phi), {});
   series.write_index();
   write_text(batch, (fs::path(a.outdir) / "history.csv").string(), csv);

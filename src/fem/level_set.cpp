@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <queue>
+#include <utility>
 #include <type_traits>
 
 #include "core/error.hpp"
+#include "mesh/adjacency_3d.hpp"
+#include "mesh/edges.hpp"
 #include "mesh/measure.hpp"
 
 namespace aniso {
@@ -338,16 +342,31 @@ void check_cap(double cap, const char* who) {
 
 double negative_fraction(double a, double b, double c, double d) {
   const double f[4] = {a, b, c, d};
-  const int negatives = (a < 0) + (b < 0) + (c < 0) + (d < 0);
-  if (negatives == 0) return 0.0;
-  if (negatives == 4) return 1.0;
-  // the clipped pieces of the unit corner tetrahedron, whose volume is 1/6
-  const TetCell unit = {TetPoint{{0, 0, 0}, 0}, TetPoint{{1, 0, 0}, 0}, TetPoint{{0, 1, 0}, 0}, TetPoint{{0, 0, 1}, 0}};
-  std::vector<TetCell> parts;
-  negative_part(unit, f, parts);
-  double volume = 0;
-  for (const TetCell& p : parts) volume += cell_volume(p);
-  return std::min(1.0, 6 * volume);
+  int neg[4], pos[4], n_neg = 0, n_pos = 0;
+  for (int i = 0; i < 4; ++i) (f[i] < 0 ? neg[n_neg++] : pos[n_pos++]) = i;
+  // s(i, j): where the edge i → j crosses zero, as a fraction of the edge. The pieces are those
+  // of negative_part, their volumes as fractions of the cell's (determinants of barycentric
+  // coordinates): a corner cut at s, t, u from its vertex is s·t·u of the cell; the wedge of
+  // negatives i, j (positives k, l) is the prism (i, ik, il; j, jk, jl), its three tetrahedra
+  // s_ik s_il, (1 − s_ik) s_il s_jk and (1 − s_il) s_jk s_jl.
+  auto s = [&](int i, int j) { return f[i] / (f[i] - f[j]); };
+  auto corner = [&](int i) {
+    double product = 1;
+    for (int j = 0; j < 4; ++j)
+      if (j != i) product *= s(i, j);
+    return product;
+  };
+  switch (n_neg) {
+    case 0: return 0.0;
+    case 1: return corner(neg[0]);
+    case 3: return 1.0 - corner(pos[0]);
+    case 4: return 1.0;
+    default: {
+      const int i = neg[0], j = neg[1], k = pos[0], l = pos[1];
+      const double ik = s(i, k), il = s(i, l), jk = s(j, k), jl = s(j, l);
+      return ik * il + (1 - ik) * il * jk + (1 - il) * jk * jl;
+    }
+  }
 }
 
 double enclosed_measure(const Mesh& mesh, const std::vector<double>& phi) {
@@ -373,31 +392,113 @@ std::vector<double> zero_segments(const Mesh& mesh, const std::vector<double>& p
   return segments;
 }
 
+namespace {
+/// The zero set of φ in tetrahedron t (none, one or two triangles), appended to `out` (stride 9).
+void append_zero_triangles(const Mesh& mesh, const std::vector<double>& phi, Index t, std::vector<double>& out) {
+  auto push = [&](const std::array<double, 3>& p) { out.insert(out.end(), p.begin(), p.end()); };
+  const Index* v = &mesh.tetrahedra[4 * static_cast<size_t>(t)];
+  int neg[4], pos[4], n_neg = 0, n_pos = 0;
+  for (int i = 0; i < 4; ++i) (phi[v[i]] < 0 ? neg[n_neg++] : pos[n_pos++]) = i;
+  if (n_neg == 0 || n_neg == 4) return;
+  auto cut = [&](int i, int j) {
+    const double* p = mesh.point(v[i]);
+    const double* q = mesh.point(v[j]);
+    const double s = phi[v[i]] / (phi[v[i]] - phi[v[j]]);
+    return std::array<double, 3>{p[0] + s * (q[0] - p[0]), p[1] + s * (q[1] - p[1]), p[2] + s * (q[2] - p[2])};
+  };
+  if (n_neg == 2) {  // a quadrilateral (i k, i l, j l, j k): two triangles
+    const auto ik = cut(neg[0], pos[0]), il = cut(neg[0], pos[1]), jl = cut(neg[1], pos[1]), jk = cut(neg[1], pos[0]);
+    push(ik), push(il), push(jl);
+    push(ik), push(jl), push(jk);
+  } else {  // the lone vertex's three edges
+    const int lone = n_neg == 1 ? neg[0] : pos[0];
+    for (int j = 0; j < 4; ++j)
+      if (j != lone) push(cut(lone, j));
+  }
+}
+
+/// Capped distances from the vertices of a tetrahedral mesh to the zero set of φ, by propagating
+/// closest triangles through the mesh's edges (Dijkstra order): the vertices of each cut cell
+/// start with their distance to the triangles of the cut cells around them; a vertex then tries,
+/// for each neighbour settled before it, the neighbour's closest triangle and the triangles of
+/// the cut cells face-adjacent to that triangle's cell — so the closest point walks along the
+/// zero set as the front moves out, a cell per edge. Why not the bucket grid of the plane: its
+/// cost grows as (band / cell)³ in space, and the band the transport needs (the distance the
+/// interface moves in a window) is often tens of cells wide; this costs a few triangle distances
+/// per edge whatever the band. Its answer is a distance to a triangle of the zero set, so never
+/// below the true distance.
+std::vector<double> propagated_distances(const Mesh& mesh, const std::vector<double>& phi, double cap,
+                                         Index* n_pieces) {
+  const Index nv = mesh.n_vertices();
+  std::vector<Index> offsets(nv + 1, 0), neighbors;
+  {
+    const std::vector<Index> edges = unique_edges(mesh.tetrahedra, 4);
+    for (size_t e = 0; e < edges.size(); e += 2) ++offsets[edges[e] + 1], ++offsets[edges[e + 1] + 1];
+    for (Index i = 0; i < nv; ++i) offsets[i + 1] += offsets[i];
+    neighbors.resize(offsets[nv]);
+    std::vector<Index> fill(offsets.begin(), offsets.end() - 1);
+    for (size_t e = 0; e < edges.size(); e += 2) {
+      neighbors[fill[edges[e]]++] = edges[e + 1];
+      neighbors[fill[edges[e + 1]]++] = edges[e];
+    }
+  }
+  // the pieces of cell t are pieces[9 first[t] .. 9 first[t + 1])
+  std::vector<double> pieces, best2(nv, cap * cap);
+  std::vector<Index> first(mesh.n_tetrahedra() + 1, 0), cell_of_piece;
+  for (Index t = 0; t < mesh.n_tetrahedra(); ++t) {
+    append_zero_triangles(mesh, phi, t, pieces);
+    first[t + 1] = static_cast<Index>(pieces.size() / 9);
+    cell_of_piece.resize(first[t + 1], t);
+  }
+  *n_pieces = first.back();
+  std::vector<Index> closest(nv, kNone);
+  auto try_cell = [&](Index t, Index w) {
+    bool better = false;
+    for (Index k = first[t]; k < first[t + 1]; ++k) {
+      const double d2 = piece_distance2(&pieces[9 * static_cast<size_t>(k)], mesh.point(w), std::integral_constant<int, 3>());
+      if (d2 < best2[w]) best2[w] = d2, closest[w] = k, better = true;
+    }
+    return better;
+  };
+  const CellAdjacency adjacency = build_tet_adjacency(mesh.tetrahedra, nv);
+  // the cell of a piece and its face neighbours
+  auto try_around = [&](Index piece, Index w) {
+    const Index t = cell_of_piece[piece];
+    bool better = try_cell(t, w);
+    for (int f = 0; f < 4; ++f) {
+      const Index n = adjacency.neighbor[4 * static_cast<size_t>(t) + f];
+      if (n != kNone) better = try_cell(n / 4, w) | better;
+    }
+    return better;
+  };
+  for (Index t = 0; t < mesh.n_tetrahedra(); ++t)
+    if (first[t + 1] > first[t])
+      for (int i = 0; i < 4; ++i) try_around(first[t], mesh.tetrahedra[4 * static_cast<size_t>(t) + i]);
+  using Entry = std::pair<double, Index>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  for (Index v = 0; v < nv; ++v)
+    if (closest[v] != kNone) queue.push({best2[v], v});
+  std::vector<char> settled(nv, 0);
+  while (!queue.empty()) {
+    const auto [d2, v] = queue.top();
+    queue.pop();
+    if (settled[v] || d2 > best2[v]) continue;  // a stale entry
+    settled[v] = 1;
+    for (Index k = offsets[v]; k < offsets[v + 1]; ++k) {
+      const Index w = neighbors[k];
+      if (!settled[w] && try_around(closest[v], w)) queue.push({best2[w], w});
+    }
+  }
+  std::vector<double> distance(nv);
+  for (Index v = 0; v < nv; ++v) distance[v] = std::sqrt(best2[v]);
+  return distance;
+}
+}  // namespace
+
 std::vector<double> zero_triangles(const Mesh& mesh, const std::vector<double>& phi) {
   if (check_size(mesh, phi, "zero_triangles") != 3) throw InputError("", 0, "zero_triangles: needs a tetrahedral mesh");
   std::vector<double> triangles;
-  auto push = [&](const std::array<double, 3>& p) { triangles.insert(triangles.end(), p.begin(), p.end()); };
-  for (Index t = 0; t < mesh.n_tetrahedra(); ++t) {
-    const Index* v = &mesh.tetrahedra[4 * static_cast<size_t>(t)];
-    int neg[4], pos[4], n_neg = 0, n_pos = 0;
-    for (int i = 0; i < 4; ++i) (phi[v[i]] < 0 ? neg[n_neg++] : pos[n_pos++]) = i;
-    if (n_neg == 0 || n_neg == 4) continue;
-    auto cut = [&](int i, int j) {
-      const double* p = mesh.point(v[i]);
-      const double* q = mesh.point(v[j]);
-      const double s = phi[v[i]] / (phi[v[i]] - phi[v[j]]);
-      return std::array<double, 3>{p[0] + s * (q[0] - p[0]), p[1] + s * (q[1] - p[1]), p[2] + s * (q[2] - p[2])};
-    };
-    if (n_neg == 2) {  // a quadrilateral (i k, i l, j l, j k): two triangles
-      const auto ik = cut(neg[0], pos[0]), il = cut(neg[0], pos[1]), jl = cut(neg[1], pos[1]), jk = cut(neg[1], pos[0]);
-      push(ik), push(il), push(jl);
-      push(ik), push(jl), push(jk);
-    } else {  // the lone vertex's three edges
-      const int lone = n_neg == 1 ? neg[0] : pos[0];
-      for (int j = 0; j < 4; ++j)
-        if (j != lone) push(cut(lone, j));
-    }
-  }
+  for (Index t = 0; t < mesh.n_tetrahedra(); ++t) append_zero_triangles(mesh, phi, t, triangles);
   return triangles;
 }
 
@@ -415,10 +516,16 @@ std::vector<double> distances_to_triangles(const Mesh& mesh, const std::vector<d
 Index redistance(const Mesh& mesh, std::vector<double>& phi, double band) {
   const int dim = check_size(mesh, phi, "redistance");
   if (!(band > 0) || !std::isfinite(band)) throw InputError("", 0, "redistance: the band must be a positive length");
-  const std::vector<double> zero = dim == 2 ? zero_segments(mesh, phi) : zero_triangles(mesh, phi);
-  const std::vector<double> d = dim == 2 ? capped_distances<2>(mesh, zero, band) : capped_distances<3>(mesh, zero, band);
+  Index pieces = 0;
+  std::vector<double> d;
+  if (dim == 3) d = propagated_distances(mesh, phi, band, &pieces);
+  else {
+    const std::vector<double> zero = zero_segments(mesh, phi);
+    d = capped_distances<2>(mesh, zero, band);
+    pieces = static_cast<Index>(zero.size() / 4);
+  }
   for (Index i = 0; i < mesh.n_vertices(); ++i) phi[i] = phi[i] < 0 ? -d[i] : d[i];
-  return static_cast<Index>(zero.size() / (dim * dim));
+  return pieces;
 }
 
 double shift_to_area(const Mesh& mesh, std::vector<double>& phi, double area, double band) {

@@ -49,6 +49,10 @@ std::vector<double> distances_to_triangles(const Mesh& mesh, const std::vector<d
 /// the zero set by O(h²κ) — the mass correction (shift_to_area) restores the area after. Where
 /// the zero set meets the domain's boundary, the vertices near its end get their distance to the
 /// end point, which bends the zero set in the cut triangles there.
+/// On a tetrahedral mesh the distances are propagated through the mesh from the cut cells (each
+/// vertex tries its neighbours' closest triangles, in order of distance) rather than searched in a
+/// grid, whose cost grows as the cube of the band in cells: a distance to a triangle of the zero
+/// set, exact where a vertex's closest triangle is one of its neighbours'.
 /// Returns the number of pieces of the zero set. Throws InputError for band ≤ 0 or a wrong size.
 Index redistance(const Mesh& mesh, std::vector<double>& phi, double band);
 

@@ -178,7 +178,7 @@ std::string expression_text(const Reader& r, const json& j, const std::string& k
   return text;
 }
 
-TransportSpec read_transport(const Reader& r, const json& j) {
+TransportSpec read_transport(const Reader& r, const json& j, int dim) {
   if (!j.is_object()) r.fail("transport", "expected an object");
   r.only_keys(j, "transport", {"phi", "velocity", "dt", "t_end", "substeps", "reinit_every", "mass_correction", "exact"});
   TransportSpec t;
@@ -202,10 +202,12 @@ TransportSpec read_transport(const Reader& r, const json& j) {
     return out;
   };
   t.phi = texts(j["phi"], "transport.phi", false);
-  if (!j["velocity"].is_array() || j["velocity"].size() != 2)
-    r.fail("transport.velocity", "expected [vx, vy], expressions of x, y and t");
-  for (int k = 0; k < 2; ++k)
-    t.velocity[k] = expression_text(r, j["velocity"][k], "transport.velocity[" + std::to_string(k) + "]", {"t"});
+  if (!j["velocity"].is_array() || static_cast<int>(j["velocity"].size()) != dim)
+    r.fail("transport.velocity", dim == 2 ? "expected [vx, vy], expressions of x, y and t, on a planar mesh"
+                                          : "expected [vx, vy, vz], expressions of x, y, z and t, on a tetrahedral mesh");
+  for (int k = 0; k < dim; ++k)
+    t.velocity.push_back(
+        expression_text(r, j["velocity"][k], "transport.velocity[" + std::to_string(k) + "]", {"t"}));
   t.dt = r.number(j["dt"], "transport.dt");
   t.t_end = r.number(j["t_end"], "transport.t_end");
   if (!(t.dt > 0)) r.fail("transport.dt", "must be positive");
@@ -252,8 +254,10 @@ InterfaceSpec read_interface(const Reader& r, const json& j) {
 /// The transport problem's sections (the mesh is read already).
 void read_transport_problem(const Reader& r, const json& j, ProblemFile& pf) {
   r.only_keys(j, "", {"name", "mesh", "transport", "interface", "output"});
-  if (pf.mesh.dim != 2 || pf.mesh.n_tetrahedra() > 0) r.fail("mesh", "transport works on planar triangle meshes");
-  pf.transport = read_transport(r, j["transport"]);
+  const bool planar = pf.mesh.dim == 2 && pf.mesh.n_triangles() > 0 && pf.mesh.n_tetrahedra() == 0;
+  const bool volume = pf.mesh.dim == 3 && pf.mesh.n_tetrahedra() > 0;
+  if (!planar && !volume) r.fail("mesh", "transport works on planar triangle meshes and tetrahedral meshes");
+  pf.transport = read_transport(r, j["transport"], pf.mesh.dim);
   if (!j.contains("interface")) r.fail("interface", "missing (how the mesh follows the interface)");
   pf.interface = read_interface(r, j["interface"]);
   if (j.contains("output")) {

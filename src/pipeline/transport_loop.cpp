@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <type_traits>
 
 #include "adapt/adapt_to_metric.hpp"
 #include "core/error.hpp"
@@ -21,28 +22,31 @@ namespace aniso {
 
 namespace {
 
-struct Box {
-  double lo[2], hi[2];
-  double extent() const { return std::max(hi[0] - lo[0], hi[1] - lo[1]); }
-};
+/// The planar or the tetrahedral point interpolator.
+template <int D>
+using PointInterpolator = std::conditional_t<D == 2, P1Interpolator, TetInterpolator>;
 
-Box bounding_box(const Mesh& mesh) {
-  Box b{{mesh.xyz[0], mesh.xyz[1]}, {mesh.xyz[0], mesh.xyz[1]}};
-  for (Index i = 0; i < mesh.n_vertices(); ++i)
-    for (int k = 0; k < 2; ++k) {
-      b.lo[k] = std::min(b.lo[k], mesh.point(i)[k]);
-      b.hi[k] = std::max(b.hi[k], mesh.point(i)[k]);
+/// The largest side of the mesh's bounding box.
+double box_extent(const Mesh& mesh) {
+  double extent = 0;
+  for (int k = 0; k < mesh.dim; ++k) {
+    double lo = mesh.xyz[k], hi = lo;
+    for (Index i = 0; i < mesh.n_vertices(); ++i) {
+      lo = std::min(lo, mesh.point(i)[k]);
+      hi = std::max(hi, mesh.point(i)[k]);
     }
-  return b;
+    extent = std::max(extent, hi - lo);
+  }
+  return extent;
 }
 
 /// The largest speed at the vertices at time t.
 double largest_speed(const Mesh& mesh, const TransportSpec& transport, double t) {
-  const VelocityField v(transport.velocity[0], transport.velocity[1]);
+  const VelocityField v(transport.velocity);
   double speed = 0;
   for (Index i = 0; i < mesh.n_vertices(); ++i) {
     const auto w = v.at(mesh.point(i), t);
-    speed = std::max(speed, std::hypot(w[0], w[1]));
+    speed = std::max(speed, std::hypot(w[0], w[1], w[2]));
   }
   return speed;
 }
@@ -50,8 +54,7 @@ double largest_speed(const Mesh& mesh, const TransportSpec& transport, double t)
 /// The interface spec with its defaults resolved for this domain and motion.
 InterfaceSpec resolved(const InterfaceSpec& in, const Mesh& mesh, const TransportSpec& transport) {
   InterfaceSpec s = in;
-  const Box box = bounding_box(mesh);
-  if (!(s.hmax > 0)) s.hmax = box.extent() / 10;
+  if (!(s.hmax > 0)) s.hmax = box_extent(mesh) / 10;
   if (!(s.band > 0)) {
     // the band must hold the distance the interface moves before the next re-initialisation or
     // remeshing (at the largest speed at the start)
@@ -63,43 +66,47 @@ InterfaceSpec resolved(const InterfaceSpec& in, const Mesh& mesh, const Transpor
 }
 
 /// The interface metric of the distance φ with its curvature term, at every vertex.
+template <int D>
 std::vector<double> level_set_metric(const Mesh& mesh, const std::vector<double>& phi, const InterfaceSpec& spec) {
+  constexpr int stride = D * (D + 1) / 2;
   const RecoveredDerivatives d = recover_derivatives(mesh, phi);
-  const Sym2 m0 = Sym2::identity(1 / (spec.hmax * spec.hmax));
+  const Sym<D> m0 = Sym<D>::identity(1 / (spec.hmax * spec.hmax));
   const double largest = spec.hmin > 0 ? 1 / (spec.hmin * spec.hmin) : 1e300;
   InterfaceMetricOptions io;
   io.width = spec.width;
   io.layers = spec.layers;
-  std::vector<double> metric(3 * static_cast<size_t>(mesh.n_vertices()));
+  std::vector<double> metric(stride * static_cast<size_t>(mesh.n_vertices()));
   for (Index i = 0; i < mesh.n_vertices(); ++i) {
-    const Vec2 g{{d.gradient[2 * i], d.gradient[2 * i + 1]}};
-    Sym2 m = interface_metric_at<2>(m0, phi[i], g, io);
+    Vec<D> g;
+    for (int k = 0; k < D; ++k) g[k] = d.gradient[D * static_cast<size_t>(i) + k];
+    Sym<D> m = interface_metric_at<D>(m0, phi[i], g, io);
     // The curvature term only near the interface: farther out φ has the kinks of a distance (the
     // medial axis, the cap at the band), whose Hessian says nothing about the interface.
     if (spec.curvature_error > 0 && std::fabs(phi[i]) < 4 * spec.width) {
-      const Sym2 h = Sym2::load(&d.hessian[3 * static_cast<size_t>(i)]);
-      const Sym2 c = sym_apply(h, [&](double l) {
+      const Sym<D> h = Sym<D>::load(&d.hessian[stride * static_cast<size_t>(i)]);
+      const Sym<D> c = sym_apply(h, [&](double l) {
         return std::clamp(std::fabs(l) / (8 * spec.curvature_error), m0(0, 0), largest);
       });
       m = intersect_metrics(m, c);
     }
     m = sym_apply(m, [&](double l) { return std::min(l, largest); });
-    m.store(&metric[3 * static_cast<size_t>(i)]);
+    m.store(&metric[stride * static_cast<size_t>(i)]);
   }
   return metric;
 }
 
+template <int D>
 Mesh adapt_to(const Mesh& mesh, std::vector<double> metric, const InterfaceSpec& spec) {
   AdaptToMetricOptions ao;
   ao.hmax = spec.hmax;
   ao.hmin = spec.hmin;
   ao.log.verbosity = 0;
-  return std::move(adapt_to_metric<2>(mesh, std::move(metric), "level-set interface metric", ao).mesh);
+  return std::move(adapt_to_metric<D>(mesh, std::move(metric), "level-set interface metric", ao).mesh);
 }
 
 std::vector<double> phi0_at_vertices(const Mesh& mesh, const Expression& phi0, double band) {
   std::vector<double> phi(mesh.n_vertices());
-  for (Index i = 0; i < mesh.n_vertices(); ++i) phi[i] = phi0.value(mesh.point(i), 2);
+  for (Index i = 0; i < mesh.n_vertices(); ++i) phi[i] = phi0.value(mesh.point(i), mesh.dim);
   redistance(mesh, phi, band);
   return phi;
 }
@@ -113,26 +120,33 @@ std::vector<double> phi0_at_vertices(const Mesh& mesh, const Expression& phi0, d
 /// part of the way reads φ by characteristics from the mesh as it was. False (nothing changed)
 /// when that inverts a triangle too, or when the fade would reach a vertex within `full` of the
 /// interface (an interface near a wall).
+template <int D>
 bool move_with_flow(Mesh& mesh, std::vector<std::vector<double>>& phis, const VelocityField& velocity, double t,
                     double dt, int substeps, double full, double fade) {
   // the distance to the nearest interface, as far as the level sets know it
   std::vector<double> nearest(mesh.n_vertices(), 1e300);
   for (const std::vector<double>& phi : phis)
     for (Index i = 0; i < mesh.n_vertices(); ++i) nearest[i] = std::min(nearest[i], std::fabs(phi[i]));
+  // the walls: the boundary edges in the plane, the boundary triangles in space
+  const std::vector<Index>& wall_cells = D == 2 ? mesh.edges : mesh.triangles;
   std::vector<double> walls;
-  for (Index e = 0; e < mesh.n_edges(); ++e)
-    for (int k = 0; k < 2; ++k)
-      walls.insert(walls.end(), {mesh.point(mesh.edges[2 * e + k])[0], mesh.point(mesh.edges[2 * e + k])[1]});
+  for (Index v : wall_cells) walls.insert(walls.end(), mesh.point(v), mesh.point(v) + D);
   std::vector<double> moved_to(mesh.xyz.size());
   for (Index i = 0; i < mesh.n_vertices(); ++i) {
     const auto x = velocity.foot(mesh.point(i), t, -dt, substeps);  // forward: a negative step back
-    moved_to[2 * i] = x[0];
-    moved_to[2 * i + 1] = x[1];
+    for (int k = 0; k < D; ++k) moved_to[D * i + k] = x[k];
   }
   std::vector<char> on_wall(mesh.n_vertices(), 0);
-  for (Index v : mesh.edges) on_wall[v] = 1;
+  for (Index v : wall_cells) on_wall[v] = 1;
+  const std::vector<Index>& cells = D == 2 ? mesh.triangles : mesh.tetrahedra;
+  auto orientation = [&](const std::vector<double>& xyz, const Index* v) {
+    return D == 2 ? orient2d(&xyz[2 * v[0]], &xyz[2 * v[1]], &xyz[2 * v[2]])
+                  : orient3d(&xyz[3 * v[0]], &xyz[3 * v[1]], &xyz[3 * v[2]], &xyz[3 * v[3]]);
+  };
   for (bool faded : {false, true}) {
-    const std::vector<double> wall_distance = faded ? distances_to_segments(mesh, walls, fade) : std::vector<double>();
+    const std::vector<double> wall_distance = !faded  ? std::vector<double>()
+                                              : D == 2 ? distances_to_segments(mesh, walls, fade)
+                                                       : distances_to_triangles(mesh, walls, fade);
     std::vector<double> xyz = mesh.xyz, read_points;
     std::vector<Index> read_vertices;
     for (Index i = 0; i < mesh.n_vertices(); ++i) {
@@ -146,19 +160,20 @@ bool move_with_flow(Mesh& mesh, std::vector<std::vector<double>>& phis, const Ve
         xyz.clear();
         break;
       }
-      for (int k = 0; k < 2; ++k) xyz[2 * i + k] += weight * (moved_to[2 * i + k] - xyz[2 * i + k]);
+      for (int k = 0; k < D; ++k) xyz[D * i + k] += weight * (moved_to[D * i + k] - xyz[D * i + k]);
       if (weight < 1) {
         read_vertices.push_back(i);
-        read_points.insert(read_points.end(), {xyz[2 * i], xyz[2 * i + 1]});
+        read_points.insert(read_points.end(), &xyz[D * i], &xyz[D * i] + D);
       }
     }
+    // valid: every cell keeps its orientation (a mesh read from a file may have either)
     bool valid = !xyz.empty();
-    for (Index c = 0; c < mesh.n_triangles() && valid; ++c) {
-      const Index* v = &mesh.triangles[3 * static_cast<size_t>(c)];
-      valid = orient2d(&xyz[2 * v[0]], &xyz[2 * v[1]], &xyz[2 * v[2]]) > 0;
+    for (size_t c = 0; c < cells.size() && valid; c += D + 1) {
+      const double before = orientation(mesh.xyz, &cells[c]), after = orientation(xyz, &cells[c]);
+      valid = before != 0 && (before > 0) == (after > 0) && after != 0;
     }
     if (!valid) continue;
-    const P1Interpolator old_mesh(mesh);
+    const PointInterpolator<D> old_mesh(mesh);
     for (std::vector<double>& phi : phis) {
       const std::vector<double> read = characteristics_step(old_mesh, phi, read_points, velocity, t, dt, substeps);
       for (size_t k = 0; k < read_vertices.size(); ++k) phi[read_vertices[k]] = read[k];
@@ -170,8 +185,12 @@ bool move_with_flow(Mesh& mesh, std::vector<std::vector<double>>& phis, const Ve
 }
 
 void check_specs(const Mesh& mesh, const TransportSpec& t, const InterfaceSpec& s) {
-  if (mesh.dim != 2 || mesh.n_triangles() == 0 || mesh.n_tetrahedra() > 0)
-    throw InputError("transport: works on planar triangle meshes (3D follows the 3D solver)");
+  const bool planar = mesh.dim == 2 && mesh.n_triangles() > 0 && mesh.n_tetrahedra() == 0;
+  const bool volume = mesh.dim == 3 && mesh.n_tetrahedra() > 0;
+  if (!planar && !volume) throw InputError("transport: works on planar triangle meshes and tetrahedral meshes");
+  if (static_cast<int>(t.velocity.size()) != mesh.dim)
+    throw InputError("transport.velocity: " + std::to_string(mesh.dim) + " components on this mesh, got " +
+                     std::to_string(t.velocity.size()));
   if (t.phi.empty()) throw InputError("transport.phi: no level set");
   if (!t.exact.empty() && t.exact.size() != t.phi.size())
     throw InputError("transport.exact: one per level set (" + std::to_string(t.phi.size()) + "), or none");
@@ -194,7 +213,8 @@ void check_specs(const Mesh& mesh, const TransportSpec& t, const InterfaceSpec& 
 namespace {
 /// The window metric on the mesh of `here` (located once for the prediction and, in the loop,
 /// for the step that follows), `spec` resolved.
-std::vector<double> window_metric(const P1Interpolator& here, const std::vector<std::vector<double>>& phis, double t,
+template <int D>
+std::vector<double> window_metric(const PointInterpolator<D>& here, const std::vector<std::vector<double>>& phis, double t,
                                   double dt, const TransportSpec& transport, const InterfaceSpec& spec,
                                   const VelocityField& v) {
   const Mesh& mesh = here.mesh();
@@ -205,8 +225,8 @@ std::vector<double> window_metric(const P1Interpolator& here, const std::vector<
     for (int j = 1; j <= ahead; ++j) {
       const std::vector<double> predicted =
           characteristics_step(here, phi, mesh.xyz, v, t, j * dt, transport.substeps * j);
-      std::vector<double> m = level_set_metric(mesh, predicted, spec);
-      window = window.empty() ? std::move(m) : intersect_metric_fields(2, window, m);
+      std::vector<double> m = level_set_metric<D>(mesh, predicted, spec);
+      window = window.empty() ? std::move(m) : intersect_metric_fields(D, window, m);
     }
   return window;
 }
@@ -214,13 +234,18 @@ std::vector<double> window_metric(const P1Interpolator& here, const std::vector<
 
 std::vector<double> transport_window_metric(const Mesh& mesh, const std::vector<std::vector<double>>& phis, double t, double dt,
                                             const TransportSpec& transport, const InterfaceSpec& interface) {
-  const VelocityField v(transport.velocity[0], transport.velocity[1]);
-  return window_metric(P1Interpolator(mesh), phis, t, dt, transport, resolved(interface, mesh, transport), v);
+  check_specs(mesh, transport, interface);
+  const VelocityField v(transport.velocity);
+  const InterfaceSpec spec = resolved(interface, mesh, transport);
+  if (mesh.dim == 3) return window_metric<3>(TetInterpolator(mesh), phis, t, dt, transport, spec, v);
+  return window_metric<2>(P1Interpolator(mesh), phis, t, dt, transport, spec, v);
 }
 
-TransportResult run_transport(const Mesh& start, const TransportSpec& transport, const InterfaceSpec& interface,
-                              const TransportCallbacks& callbacks) {
-  check_specs(start, transport, interface);
+namespace {
+
+template <int D>
+TransportResult transport_in(const Mesh& start, const TransportSpec& transport, const InterfaceSpec& interface,
+                             const TransportCallbacks& callbacks) {
   Stopwatch clock;
   TransportResult res;
   const int n_steps = std::max(1, static_cast<int>(std::ceil(transport.t_end / transport.dt - 1e-9)));
@@ -230,7 +255,7 @@ TransportResult run_transport(const Mesh& start, const TransportSpec& transport,
   const InterfaceSpec spec = resolved(interface, start, tr);
   std::vector<Expression> phi0;
   for (const std::string& text : tr.phi) phi0.push_back(Expression::parse(text));
-  const VelocityField velocity(tr.velocity[0], tr.velocity[1]);
+  const VelocityField velocity(tr.velocity);
   auto sample_all = [&](const Mesh& m) {
     std::vector<std::vector<double>> v;
     for (const Expression& e : phi0) v.push_back(phi0_at_vertices(m, e, spec.band));
@@ -244,10 +269,10 @@ TransportResult run_transport(const Mesh& start, const TransportSpec& transport,
       const std::vector<std::vector<double>> now = sample_all(mesh);
       std::vector<double> metric;
       for (const std::vector<double>& phi : now) {
-        std::vector<double> m = level_set_metric(mesh, phi, spec);
-        metric = metric.empty() ? std::move(m) : intersect_metric_fields(2, metric, m);
+        std::vector<double> m = level_set_metric<D>(mesh, phi, spec);
+        metric = metric.empty() ? std::move(m) : intersect_metric_fields(D, metric, m);
       }
-      mesh = adapt_to(mesh, std::move(metric), spec);
+      mesh = adapt_to<D>(mesh, std::move(metric), spec);
     }
   std::vector<std::vector<double>> phi = sample_all(mesh);
   for (const std::vector<double>& f : phi) res.areas_start.push_back(enclosed_measure(mesh, f));
@@ -257,7 +282,7 @@ TransportResult run_transport(const Mesh& start, const TransportSpec& transport,
     s.step = step;
     s.t = t;
     s.vertices = mesh.n_vertices();
-    s.elements = mesh.n_triangles();
+    s.elements = mesh.n_cells();
     for (const std::vector<double>& f : phi) {
       s.areas.push_back(enclosed_measure(mesh, f));
       s.area += s.areas.back();
@@ -280,7 +305,7 @@ TransportResult run_transport(const Mesh& start, const TransportSpec& transport,
     bool remesh = spec.every > 0 && n % spec.every == 0;
     bool moved = false;
     if (!remesh && spec.moving_nodes) {
-      moved = move_with_flow(mesh, phi, velocity, t, tr.dt, tr.substeps, 8 * spec.width, fade);
+      moved = move_with_flow<D>(mesh, phi, velocity, t, tr.dt, tr.substeps, 8 * spec.width, fade);
       res.moves += moved;
       if (!moved) {
         ++res.fallbacks;
@@ -288,13 +313,13 @@ TransportResult run_transport(const Mesh& start, const TransportSpec& transport,
       }
     }
     if (remesh) {
-      const P1Interpolator old_mesh(mesh);
-      Mesh next = adapt_to(mesh, window_metric(old_mesh, phi, t, tr.dt, tr, spec, velocity), spec);
+      const PointInterpolator<D> old_mesh(mesh);
+      Mesh next = adapt_to<D>(mesh, window_metric<D>(old_mesh, phi, t, tr.dt, tr, spec, velocity), spec);
       for (std::vector<double>& f : phi) f = characteristics_step(old_mesh, f, next.xyz, velocity, t, tr.dt, tr.substeps);
       mesh = std::move(next);  // old_mesh refers to the old storage until here only
       ++res.remeshes;
     } else if (!moved) {
-      const P1Interpolator here(mesh);
+      const PointInterpolator<D> here(mesh);
       for (std::vector<double>& f : phi) f = characteristics_step(here, f, mesh.xyz, velocity, t, tr.dt, tr.substeps);
     }
     double shift = 0;
@@ -327,9 +352,18 @@ TransportResult run_transport(const Mesh& start, const TransportSpec& transport,
   return res;
 }
 
+}  // namespace
+
+TransportResult run_transport(const Mesh& start, const TransportSpec& transport, const InterfaceSpec& interface,
+                              const TransportCallbacks& callbacks) {
+  check_specs(start, transport, interface);
+  return start.dim == 3 ? transport_in<3>(start, transport, interface, callbacks)
+                        : transport_in<2>(start, transport, interface, callbacks);
+}
+
 std::string transport_step_line(const TransportStep& s, double area_start) {
   char buf[200];
-  std::snprintf(buf, sizeof buf, "step %5d  t %-9.4g %7d vertices %7d triangles  area %.6g (%+.2e)%s  %.1fs", s.step,
+  std::snprintf(buf, sizeof buf, "step %5d  t %-9.4g %7d vertices %7d elements  area %.6g (%+.2e)%s  %.1fs", s.step,
                 s.t, s.vertices, s.elements, s.area, area_start > 0 ? s.area / area_start - 1 : 0.0,
                 s.remeshed ? "  remeshed" : s.moved ? "  moved" : "", s.seconds);
   return buf;

@@ -2,7 +2,8 @@
 /// Level-set transport with interface-adapted meshes: `aniso solve` on a problem file with a
 /// "transport" section (issue 16; docs/problems.md).
 ///
-/// The level set φ (negative inside) is carried by a velocity field v(x, y, t) by
+/// The level set φ (negative inside) is carried by a velocity field v(x, y, t) (v(x, y, z, t) on a
+/// tetrahedral mesh: the same loop, the cells tetrahedra, the zero set triangles) by
 /// characteristics (fem/characteristics.hpp), re-initialised to a signed distance every few
 /// steps (fem/level_set.hpp), and the mesh follows the interface:
 ///
@@ -41,7 +42,7 @@ struct TransportSpec {
   /// carried together (a multidomain problem: the mesh follows every interface, the window
   /// metric being the intersection of theirs)
   std::vector<std::string> phi;
-  std::string velocity[2];       ///< v, expressions of x, y, t
+  std::vector<std::string> velocity;  ///< v: one expression of x, y (, z) and t per coordinate
   double dt = 0, t_end = 0;      ///< time step (rounded so that whole steps reach t_end), final time
   int substeps = 4;              ///< RK4 steps per characteristic foot
   int reinit_every = 1;          ///< steps between re-initialisations (0: never)
@@ -69,7 +70,7 @@ struct TransportStep {
   int step = 0;            ///< 0: the initial state
   double t = 0;
   Index vertices = 0, elements = 0;
-  double area = 0;         ///< of {φ < 0}, summed over the level sets
+  double area = 0;         ///< of {φ < 0} (its volume in 3D), summed over the level sets
   std::vector<double> areas;  ///< per level set
   double shift = 0;        ///< the mass correction's largest shift this step (over the level sets)
   bool remeshed = false;
@@ -102,8 +103,9 @@ struct TransportCallbacks {
   std::function<void(const TransportStep&, const Mesh&, const std::vector<std::vector<double>>&)> on_state;
 };
 
-/// Runs the transport on the planar triangle mesh `start`. Throws InputError for bad
-/// specifications (named by their keys), or a mesh that is not planar.
+/// Runs the transport on `start`, a planar triangle mesh or a tetrahedral mesh (the velocity
+/// with as many components as the mesh has coordinates). Throws InputError for bad
+/// specifications (named by their keys), or another kind of mesh.
 TransportResult run_transport(const Mesh& start, const TransportSpec& transport, const InterfaceSpec& interface,
                               const TransportCallbacks& callbacks = {});
 

@@ -100,7 +100,11 @@ TEST(Redistance3, MakesADistanceOfAScaledPlaneWithoutMovingItAndKeepsSigns) {
     const double d = before[i] / 7;
     const double f[3] = {m.point(i)[0] - d * 3 / 7, m.point(i)[1] - d * 2 / 7, m.point(i)[2] - d * 6 / 7};
     if (std::min({f[0], f[1], f[2]}) < 0 || std::max({f[0], f[1], f[2]}) > 1) continue;
-    EXPECT_NEAR(phi[i], std::clamp(d, -0.3, 0.3), 1e-12) << i;
+    // the distances are propagated from the cut cells (level_set.hpp): exact near the plane, a
+    // triangle of the plane a little off the closest farther out — never below the distance
+    const double exact = std::clamp(d, -0.3, 0.3);
+    EXPECT_GE(std::fabs(phi[i]), std::fabs(exact) - 1e-12) << i;
+    EXPECT_NEAR(phi[i], exact, std::fabs(d) < 0.125 ? 1e-12 : 2e-3 * std::fabs(d)) << i;  // 1.1e-3 here
     ++checked;
   }
   EXPECT_GT(checked, 200);

@@ -18,8 +18,7 @@ namespace {
 TransportSpec translated_disc() {
   TransportSpec t;
   t.phi = {"sqrt((x-0.3)^2+(y-0.5)^2)-0.2"};
-  t.velocity[0] = "0.5";
-  t.velocity[1] = "0.1*cos(pi*t)";
+  t.velocity = {"0.5", "0.1*cos(pi*t)"};
   t.dt = 0.1;
   t.t_end = 0.8;
   // y moves by ∫0^0.8 0.1 cos(πt) dt = 0.1 sin(0.8π)/π
@@ -89,8 +88,7 @@ TEST(TransportLoop, MovingNodesKeepEveryMeshValidAndTheInterfaceAsWellFollowed) 
   // the single vortex, short and coarse: stretched and brought back
   TransportSpec t;
   t.phi = {"sqrt((x-0.5)^2+(y-0.75)^2)-0.15"};
-  t.velocity[0] = "-sin(pi*x)^2*sin(2*pi*y)*cos(pi*t)";
-  t.velocity[1] = "sin(pi*y)^2*sin(2*pi*x)*cos(pi*t)";
+  t.velocity = {"-sin(pi*x)^2*sin(2*pi*y)*cos(pi*t)", "sin(pi*y)^2*sin(2*pi*x)*cos(pi*t)"};
   t.dt = 0.05;
   t.t_end = 1;
   t.exact = t.phi;
@@ -119,8 +117,7 @@ TEST(TransportLoop, MovingNodesFallBackToRemeshingWhenAMoveWouldInvert) {
   // domain, the walls' rows shear past inversion, and the steps remesh instead
   TransportSpec t;
   t.phi = {"sqrt((x-0.5)^2+(y-0.75)^2)-0.15"};
-  t.velocity[0] = "-2*pi*(y-0.5)";
-  t.velocity[1] = "2*pi*(x-0.5)";
+  t.velocity = {"-2*pi*(y-0.5)", "2*pi*(x-0.5)"};
   t.dt = 0.05;
   t.t_end = 0.5;
   t.exact = {"sqrt((x-0.5)^2+(y-0.25)^2)-0.15"};
