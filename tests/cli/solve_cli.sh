@@ -115,6 +115,29 @@ assert open(os.path.join(d, "series.pvd")).read().count("<DataSet") == 3
 PY
 expect_rc 0 "transport with --frames" "$ANISO" solve "$W/disc.json" -o "$W/disc_frames" --frames "$W/frames" -v 0
 [ "$(ls "$W/frames" | grep -c '^frame_0000[0-9][0-9].png$')" -eq 3 ] && pass "a PNG per saved step (0, 4, 8)" || fail "frames: $(ls "$W/frames")"
+# the same loop on tetrahedra: a ball carried across the cube in 4 steps
+printf '%s\n' '{"name": "ball", "mesh": {"cube": 5},
+  "transport": {"phi": "sqrt((x-0.35)^2+(y-0.5)^2+(z-0.5)^2)-0.2", "velocity": ["0.75", "0", "0"], "dt": 0.1,
+                "t_end": 0.4, "exact": "sqrt((x-0.65)^2+(y-0.5)^2+(z-0.5)^2)-0.2"},
+  "interface": {"every": 2, "width": 0.02, "layers": 3, "hmax": 0.2, "curvature_error": 2e-3, "initial_cycles": 2},
+  "output": {"save_every": 2}}' >"$W/ball.json"
+expect_rc 0 "transport of a ball, 4 steps on tetrahedra" "$ANISO" solve "$W/ball.json" -o "$W/ball" --json
+$PY - "$W/out" "$W/ball" <<'PY' && pass "3D transport report: volume kept, shape error, tetrahedral outputs" || fail "3D transport: $(head -c 600 "$W/out")"
+import json, os, sys
+r = json.load(open(sys.argv[1]))
+assert r["steps"] == 4 and r["remeshes"] == 2, r
+assert abs(r["area_start"] - 4 / 3 * 3.14159265 * 0.008) < 0.05 * 0.0335, r["area_start"]  # the ball's volume
+assert r["area_rel_error"] < 1e-10 and 0 < r["shape_error_l1"] < 2e-3, r
+d = sys.argv[2]
+words = open(os.path.join(d, "solution.mesh")).read().split()
+assert "Tetrahedra" in words, "no tetrahedra"
+sol = open(os.path.join(d, "phi.sol")).read().split()
+assert sol[sol.index("Dimension") + 1] == "3", sol[:6]
+assert open(os.path.join(d, "series.pvd")).read().count("<DataSet") == 3
+PY
+"$ANISO" solve "$W/ball.json" -o "$W/ball_frames" --frames "$W/ball_png" >"$W/out" 2>"$W/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "frames" "$W/err" && [ ! -e "$W/ball_frames" ] && [ ! -e "$W/ball_png" ] &&
+  pass "--frames on tetrahedra refused, nothing written: $(cat "$W/err")" || fail "--frames on tetrahedra: rc $rc $(cat "$W/err")"
 printf '%s\n' '{"name": "two discs", "mesh": {"square": 10},
   "transport": {"phi": ["sqrt((x-0.3)^2+(y-0.5)^2)-0.2", "sqrt((x-0.25)^2+(y-0.85)^2)-0.08"], "velocity": ["0.5", "0"],
                 "dt": 0.1, "t_end": 0.8, "exact": [null, "sqrt((x-0.65)^2+(y-0.85)^2)-0.08"]},
@@ -138,7 +161,8 @@ bad transport_dt "transport.dt" '{"mesh": {"square": 4}, "transport": {"phi": "x
 bad transport_too_many_steps "million" '{"mesh": {"square": 4}, "transport": {"phi": "x", "velocity": ["1", "0"], "dt": 1e-9, "t_end": 1}, "interface": {"width": 0.1}}'
 bad transport_with_boundary "unknown key" '{"mesh": {"square": 4}, "transport": {"phi": "x", "velocity": ["1", "0"], "dt": 0.1, "t_end": 1}, "interface": {"width": 0.1}, "boundary": []}'
 bad transport_width "interface.width" '{"mesh": {"square": 4}, "transport": {"phi": "x", "velocity": ["1", "0"], "dt": 0.1, "t_end": 1}, "interface": {"width": -1}}'
-bad transport_on_tets "planar" '{"mesh": {"cube": 2}, "transport": {"phi": "x", "velocity": ["1", "0"], "dt": 0.1, "t_end": 1}, "interface": {"width": 0.1}}'
+bad transport_planar_velocity_on_tets "transport.velocity" '{"mesh": {"cube": 2}, "transport": {"phi": "x", "velocity": ["1", "0"], "dt": 0.1, "t_end": 1}, "interface": {"width": 0.1}}'
+bad transport_space_velocity_on_a_plane "transport.velocity" '{"mesh": {"square": 2}, "transport": {"phi": "x", "velocity": ["1", "0", "0"], "dt": 0.1, "t_end": 1}, "interface": {"width": 0.1}}'
 
 # the wave equation: a short run with windows and a fixed reference, its report and outputs
 printf '%s\n' '{"name": "pulse", "mesh": {"square": 10},
