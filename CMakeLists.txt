@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ANISO_WERROR "Treat warnings as errors" ON)
 option(ANISO_TESTS "Build the tests" ON)
+option(ANISO_INDEX64 "64-bit vertex and cell indices (meshes over 2^31 - 1 entities; more memory)" OFF)
 option(ANISO_BENCH "Build the Google Benchmark kernels" ON)
 # AddressSanitizer + UndefinedBehaviorSanitizer for the whole build (`make sanitize`, run by CI):
 # any UB report aborts the test that hit it rather than scrolling past in its output.
@@ -55,6 +56,12 @@ function(aniso_layer name)
 endfunction()
 
 aniso_layer(core)
+if(ANISO_INDEX64)
+  target_compile_definitions(aniso_core PUBLIC ANISO_INDEX64)
+  # GCC 12 at -O3 infers sizes above PTRDIFF_MAX for vectors sized by a 64-bit Index (a known
+  # false positive of its value ranges: the sizes come from vector::size())
+  target_compile_options(aniso_core PUBLIC -Wno-alloc-size-larger-than)
+endif()
 aniso_layer(expr DEPS aniso_core)
 aniso_layer(mesh DEPS aniso_core)
 aniso_layer(metric DEPS aniso_mesh aniso_expr)

@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all build deps test test-fast sanitize fuzz demo bench clean
+.PHONY: all build deps test test-fast sanitize test-index64 fuzz demo bench clean
 
 all: build
 
@@ -31,6 +31,13 @@ sanitize: deps
 	cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANISO_SANITIZE=ON -DANISO_BENCH=OFF
 	cmake --build build-sanitize -j$(JOBS)
 	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j$(JOBS) -LE slow
+
+# The suite but its slow cases with 64-bit indices (-DANISO_INDEX64=ON, meshes over 2^31 - 1
+# entities), in its own folder (CI runs it after `make sanitize`).
+test-index64: deps
+	cmake -S . -B build-index64 -DCMAKE_BUILD_TYPE=Release -DANISO_INDEX64=ON -DANISO_BENCH=OFF
+	cmake --build build-index64 -j$(JOBS)
+	cd build-index64 && ctest --output-on-failure -j$(JOBS) -LE slow
 
 # The libFuzzer harnesses of the readers (clang), in build-fuzz/bin; run one with its seeds:
 #   build-fuzz/bin/fuzz_gmsh -max_total_time=600 tests/fuzz/corpus/msh

@@ -55,8 +55,8 @@ int run_demo(const DemoArgs& a) {
     Stopwatch sw;
     res = adapt_to_metric<2>(mesh, metric, "demo metric", opt);
     for (auto& p : res.times.phases()) times.add(p.first, p.second);
-    std::printf("cycle %d: %7d triangles, %.2f%% of edges in [0.71, 1.41], quality worst %.3f mean %.3f, %.3f s\n", c,
-                res.after.elements, 100 * res.after.in_band, res.after.quality_min, res.after.quality_mean,
+    std::printf("cycle %d: %7lld triangles, %.2f%% of edges in [0.71, 1.41], quality worst %.3f mean %.3f, %.3f s\n", c,
+                static_cast<long long>(res.after.elements), 100 * res.after.in_band, res.after.quality_min, res.after.quality_mean,
                 sw.seconds());
     mesh = res.mesh;
   }

@@ -180,7 +180,8 @@ int run_transport_problem(const SolveArgs& a, const ProblemFile& pf) {
   const int last_step = static_cast<int>(std::ceil(pf.transport->t_end / pf.transport->dt - 1e-9));
   cb.on_step = [&](const TransportStep& s) {
     char line[200];
-    std::snprintf(line, sizeof line, "%d,%.10g,%d,%d,%.10g,%.6g,%d,%d,%.3f\n", s.step, s.t, s.vertices, s.elements, s.area,
+    std::snprintf(line, sizeof line, "%d,%.10g,%lld,%lld,%.10g,%.6g,%d,%d,%.3f\n", s.step, s.t, static_cast<long long>(s.vertices),
+                  static_cast<long long>(s.elements), s.area,
                   s.shift, s.remeshed ? 1 : 0, s.moved ? 1 : 0, s.seconds);
     csv += line;
   };
@@ -219,9 +220,9 @@ int run_transport_problem(const SolveArgs& a, const ProblemFile& pf) {
   else if (a.verbose >= 1) {
     char shape[64] = "";
     if (r.shape_error_l1 >= 0) std::snprintf(shape, sizeof shape, ", L1 shape error %.4g", r.shape_error_l1);
-    std::printf("final: t = %g after %d steps, %.0f vertices on average (max %d), area %.6g -> %.6g (%.2e)%s, %.1f s; "
+    std::printf("final: t = %g after %d steps, %.0f vertices on average (max %lld), area %.6g -> %.6g (%.2e)%s, %.1f s; "
                 "wrote %s.mesh, phi.sol, history.csv and report.json\n",
-                pf.transport->t_end, r.steps, r.vertices_mean, r.vertices_max, r.area_start, r.area_end,
+                pf.transport->t_end, r.steps, r.vertices_mean, static_cast<long long>(r.vertices_max), r.area_start, r.area_end,
                 r.area_rel_error, shape, r.seconds, stem.c_str());
   }
   return kDone;
@@ -244,11 +245,13 @@ int run_wave_problem(const SolveArgs& a, const ProblemFile& pf) {
   WaveCallbacks cb;
   cb.on_step = [&](const WaveStepStats& s) {
     char line[200];
-    std::snprintf(line, sizeof line, "%d,%.10g,%d,%d,%.10g,%.6g,%d,%.3f\n", s.step, s.t, s.vertices, s.elements, s.energy,
+    std::snprintf(line, sizeof line, "%d,%.10g,%lld,%lld,%.10g,%.6g,%d,%.3f\n", s.step, s.t, static_cast<long long>(s.vertices),
+                  static_cast<long long>(s.elements), s.energy,
                   s.energy_lost, s.remeshed ? 1 : 0, s.seconds);
     csv += line;
     if (a.verbose >= 2 || (a.verbose >= 1 && !a.json && s.step % 20 == 0))
-      std::fprintf(stderr, "step %5d  t %-8.4g %7d vertices  energy %.6g%s  %.1fs\n", s.step, s.t, s.vertices, s.energy,
+      std::fprintf(stderr, "step %5d  t %-8.4g %7lld vertices  energy %.6g%s  %.1fs\n", s.step, s.t,
+                   static_cast<long long>(s.vertices), s.energy,
                    s.remeshed ? "  remeshed" : "", s.seconds);
   };
   cb.on_state = [&](const WaveStepStats& s, const Mesh& mesh, const WaveState& state) {
@@ -297,9 +300,9 @@ int run_wave_problem(const SolveArgs& a, const ProblemFile& pf) {
   else if (a.verbose >= 1) {
     char ref[80] = "";
     if (l2 >= 0) std::snprintf(ref, sizeof ref, ", relative L2 to the reference %.4g", l2);
-    std::printf("final: t = %g after %d steps, %.0f vertices on average (max %d), energy lost to remeshing %.3g%% "
+    std::printf("final: t = %g after %d steps, %.0f vertices on average (max %lld), energy lost to remeshing %.3g%% "
                 "(largest %.3g%%)%s, %.1f s; wrote %s.mesh, u.sol, history.csv and report.json\n",
-                w.t_end, r.steps, r.vertices_mean, r.vertices_max, 100 * r.energy_lost_total, 100 * r.energy_lost_max,
+                w.t_end, r.steps, r.vertices_mean, static_cast<long long>(r.vertices_max), 100 * r.energy_lost_total, 100 * r.energy_lost_max,
                 ref, r.seconds, stem.c_str());
   }
   return kDone;
@@ -358,8 +361,8 @@ int run_solve(const SolveArgs& a) {
   else if (a.verbose >= 1) {
     char err[48] = "no exact solution";  // e_tot is NaN then; "nan" reads as a failure
     if (std::isfinite(r.e_tot)) std::snprintf(err, sizeof err, "e_tot %.4g", r.e_tot);
-    std::printf("final: %d elements, %s, sigma_max %.4g, %.2f s; wrote %s.mesh, .sol, .vtu and %s/report.json\n",
-                r.mesh.n_cells(), err, r.sigma_max, r.seconds, stem.c_str(), a.outdir.c_str());
+    std::printf("final: %lld elements, %s, sigma_max %.4g, %.2f s; wrote %s.mesh, .sol, .vtu and %s/report.json\n",
+                static_cast<long long>(r.mesh.n_cells()), err, r.sigma_max, r.seconds, stem.c_str(), a.outdir.c_str());
   }
   if (!r.unmet.empty()) {
     std::fprintf(stderr, "aniso: targets not fully met: %s\n", r.unmet.c_str());
@@ -367,7 +370,8 @@ int run_solve(const SolveArgs& a) {
   }
   const double ratio = r.mesh.n_cells() / pf.loop.target;
   if (pf.loop.cycles > 0 && (ratio < 0.85 || ratio > 1.15)) {
-    std::fprintf(stderr, "aniso: targets not fully met: %d elements for a target of %.0f\n", r.mesh.n_cells(),
+    std::fprintf(stderr, "aniso: targets not fully met: %lld elements for a target of %.0f\n",
+                 static_cast<long long>(r.mesh.n_cells()),
                  pf.loop.target);
     return kUnmet;
   }

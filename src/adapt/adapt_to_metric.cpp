@@ -92,8 +92,8 @@ void refuse_too_many(const Mesh& mesh, const std::vector<double>& metric, const 
   char buf[400];
   std::snprintf(buf, sizeof buf,
                 "asks for about %.3g elements (%.3g GB, %.2g hours), more than the limit %.3g (--max-elements, -m); its smallest "
-                "size is %.3g, at vertex %d (%.6g, %.6g%s)",
-                expected, expected * kBytesPerElement[D] / 1e9, expected / kElementsPerSecond[D] / 3600, max_elements, 1.0 / std::sqrt(largest), worst + 1,
+                "size is %.3g, at vertex %lld (%.6g, %.6g%s)",
+                expected, expected * kBytesPerElement[D] / 1e9, expected / kElementsPerSecond[D] / 3600, max_elements, 1.0 / std::sqrt(largest), static_cast<long long>(worst) + 1,
                 mesh.point(worst)[0], mesh.point(worst)[1],
                 D == 3 ? (", " + std::to_string(mesh.point(worst)[2])).c_str() : "");
   throw InputError(source, 0, buf);

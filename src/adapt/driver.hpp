@@ -403,7 +403,7 @@ AdaptResult adapt(SimplexMesh<D, Model::kAmbient>& mesh, Model& model, const Ada
     // a long run says where it is, every 2 s or so (the per-pass lines above are verbosity 2)
     if (opt.log.verbosity == 1 && run_clock.seconds() >= next_progress) {
       char line[120];
-      std::snprintf(line, sizeof line, "adapting: pass %d, %d cells, %.0f s", pass + 1, mesh.n_cells(), run_clock.seconds());
+      std::snprintf(line, sizeof line, "adapting: pass %d, %lld cells, %.0f s", pass + 1, static_cast<long long>(mesh.n_cells()), run_clock.seconds());
       opt.log.info(1, line);
       next_progress = run_clock.seconds() + 2.0;
     }

@@ -9,8 +9,8 @@ namespace aniso {
 std::string MeshSummary::text(const std::string& title) const {
   std::ostringstream os;
   char buf[200];
-  std::snprintf(buf, sizeof buf, "%s: %d vertices, %d elements, %d edges\n", title.c_str(), vertices,
-                elements, edges);
+  std::snprintf(buf, sizeof buf, "%s: %lld vertices, %lld elements, %lld edges\n", title.c_str(),
+                static_cast<long long>(vertices), static_cast<long long>(elements), static_cast<long long>(edges));
   os << buf;
   std::snprintf(buf, sizeof buf, "  edge length  min %.3f  mean %.3f  max %.3f  in [0.71, 1.41]: %.2f%%\n",
                 length_min, length_mean, length_max, 100.0 * in_band);

@@ -309,9 +309,9 @@ void finish_hde_cycle(HdeResult& res, HdeCycle cy, const EngineRun& r, bool volu
   if (log.verbosity >= 1) {
     char line[240];
     std::snprintf(line, sizeof line,
-                  "cycle %d: s_f %.4g, L %.4g (lifted %s %.4g), %d %s, %.2f%% of %s edges in [0.71, 1.41], "
+                  "cycle %d: s_f %.4g, L %.4g (lifted %s %.4g), %lld %s, %.2f%% of %s edges in [0.71, 1.41], "
                   "quality worst %.3f mean %.3f, %.2f s",
-                  cycle, cy.s_f, cy.length, volume ? "volume" : "area", cy.lifted_area, cy.elements,
+                  cycle, cy.s_f, cy.length, volume ? "volume" : "area", cy.lifted_area, static_cast<long long>(cy.elements),
                   volume ? "tetrahedra" : "triangles", 100 * cy.in_band, space, cy.quality_min, cy.quality_mean, cy.seconds);
     log.info(1, line);
   }

@@ -225,9 +225,9 @@ std::string figure(double v) {
 std::string solve_cycle_line(const SolveCycle& c) {
   char buf[320];
   std::snprintf(buf, sizeof buf,
-                "cycle %2d: %7d elements %7d vertices  change %s e_tot %s sigma_max %-7.3g | solve %.2fs "
+                "cycle %2d: %7lld elements %7lld vertices  change %s e_tot %s sigma_max %-7.3g | solve %.2fs "
                 "recover %.2fs metric %.2fs adapt %.2fs transfer %.2fs",
-                c.cycle, c.elements, c.vertices, figure(c.change).c_str(), figure(c.error).c_str(), c.sigma_max,
+                c.cycle, static_cast<long long>(c.elements), static_cast<long long>(c.vertices), figure(c.change).c_str(), figure(c.error).c_str(), c.sigma_max,
                 c.solve_s, c.recover_s, c.metric_s, c.adapt_s, c.transfer_s);
   return buf;
 }

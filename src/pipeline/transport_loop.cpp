@@ -363,8 +363,8 @@ TransportResult run_transport(const Mesh& start, const TransportSpec& transport,
 
 std::string transport_step_line(const TransportStep& s, double area_start) {
   char buf[200];
-  std::snprintf(buf, sizeof buf, "step %5d  t %-9.4g %7d vertices %7d elements  area %.6g (%+.2e)%s  %.1fs", s.step,
-                s.t, s.vertices, s.elements, s.area, area_start > 0 ? s.area / area_start - 1 : 0.0,
+  std::snprintf(buf, sizeof buf, "step %5d  t %-9.4g %7lld vertices %7lld elements  area %.6g (%+.2e)%s  %.1fs", s.step,
+                s.t, static_cast<long long>(s.vertices), static_cast<long long>(s.elements), s.area, area_start > 0 ? s.area / area_start - 1 : 0.0,
                 s.remeshed ? "  remeshed" : s.moved ? "  moved" : "", s.seconds);
   return buf;
 }

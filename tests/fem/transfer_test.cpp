@@ -69,8 +69,8 @@ TEST(Transfer, LinearFieldsAreExactOnAdaptedLikeMeshes) {
     EXPECT_EQ(st.n_points, to.n_vertices());
     EXPECT_EQ(st.n_outside, outside);
     EXPECT_LT(st.max_outside_distance, 1e-15);
-    std::printf("[ transfer ] seed %u: %d points, %d a round-off outside, max error %.1e / %.1e\n", seed,
-                st.n_points, st.n_outside, err_a, err_b);
+    std::printf("[ transfer ] seed %u: %lld points, %lld a round-off outside, max error %.1e / %.1e\n", seed,
+                static_cast<long long>(st.n_points), static_cast<long long>(st.n_outside), err_a, err_b);
   }
 }
 
