@@ -8,16 +8,7 @@ ANISO=${1:-build/bin/aniso}
 SRC=$(cd "$(dirname "$0")/.." && pwd)
 W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT
-row() {  # LABEL PROBLEM [options]: one table row
-  local label=$1 file=$2; shift 2
-  "$ANISO" solve "$file" -o "$W/out" --json -v -1 "$@" >"$W/r.json" || { echo "| $label | failed: exit $? |"; return; }
-  /usr/bin/python3 - "$W/r.json" "$label" <<'PY'
-import json, sys
-r = json.load(open(sys.argv[1]))
-print("| %s | %d | %.0f | %d | %d/%d/%d | %.2e | %.4g | %.1f |" % (sys.argv[2], r["steps"], r["vertices_mean"], r["vertices_max"],
-      r["remeshes"], r["moves"], r["fallbacks"], r["area_rel_error"], r["shape_error_l1"], r["seconds"]))
-PY
-}
+source "$SRC/bench/transport_lib.sh"
 no_mass() {  # PROBLEM OUT: the problem without the mass correction
   /usr/bin/python3 -c "import json,sys; p=json.load(open(sys.argv[1])); p['transport']['mass_correction']=False; json.dump(p, open(sys.argv[2],'w'))" "$1" "$2"
 }

@@ -9,16 +9,7 @@ ANISO=${1:-build/bin/aniso}
 SRC=$(cd "$(dirname "$0")/.." && pwd)
 W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT
-row() {  # LABEL PROBLEM [options]: one table row
-  local label=$1 file=$2; shift 2
-  "$ANISO" solve "$file" -o "$W/out" --json -v -1 "$@" >"$W/r.json" || { echo "| $label | failed: exit $? |"; return; }
-  /usr/bin/python3 - "$W/r.json" "$label" <<'PY'
-import json, sys
-r = json.load(open(sys.argv[1]))
-print("| %s | %d | %.0f | %d | %d/%d/%d | %.2e | %.4g | %.1f |" % (sys.argv[2], r["steps"], r["vertices_mean"], r["vertices_max"],
-      r["remeshes"], r["moves"], r["fallbacks"], r["area_rel_error"], r["shape_error_l1"], r["seconds"]))
-PY
-}
+source "$SRC/bench/transport_lib.sh"
 variant() {  # PROBLEM OUT MASS_CORRECTION [N]: the problem with or without the correction, on a fixed N^3 grid
   /usr/bin/python3 - "$@" <<'PY'
 import json, sys
@@ -33,13 +24,8 @@ PY
 P=$SRC/examples/enright.json
 echo "| run | steps | vertices (mean) | max | remeshes/moves/fallbacks | volume error | L1 shape error | s |"
 echo "|---|---|---|---|---|---|---|---|"
-"$ANISO" solve "$P" -o "$W/out" --json -v -1 >"$W/a.json"
-/usr/bin/python3 - "$W/a.json" "enright" <<'PY'
-import json, sys
-r = json.load(open(sys.argv[1]))
-print("| %s | %d | %.0f | %d | %d/%d/%d | %.2e | %.4g | %.1f |" % (sys.argv[2], r["steps"], r["vertices_mean"], r["vertices_max"],
-      r["remeshes"], r["moves"], r["fallbacks"], r["area_rel_error"], r["shape_error_l1"], r["seconds"]))
-PY
+row "enright" "$P"
+cp "$W/r.json" "$W/a.json"
 n=$(/usr/bin/python3 -c "import json,math,sys; print(math.ceil(json.load(open(sys.argv[1]))['vertices_mean'] ** (1/3)) - 1)" "$W/a.json")
 variant "$P" "$W/nm.json" 0
 row "enright, no mass correction" "$W/nm.json"

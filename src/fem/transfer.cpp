@@ -90,16 +90,23 @@ std::vector<Index> hilbert_order(const std::vector<double>& xy) {
   return order;
 }
 
+namespace {
+/// The interpolators' check of a field: ncomp ≥ 1 values per vertex of `mesh`.
+void check_values(const Mesh& mesh, const std::vector<double>& values, int ncomp) {
+  if (ncomp < 1) throw InputError("P1 transfer: ncomp = " + std::to_string(ncomp) + " must be >= 1");
+  if (values.size() != static_cast<size_t>(mesh.n_vertices()) * ncomp)
+    throw InputError("P1 transfer: " + std::to_string(values.size()) + " values for " +
+                     std::to_string(mesh.n_vertices()) + " vertices with " + std::to_string(ncomp) + " components");
+}
+}  // namespace
+
 P1Interpolator::P1Interpolator(const Mesh& mesh)
     : mesh_(checked_planar(mesh, "P1 interpolation")), locator_(mesh.xyz, mesh.triangles) {}
 
 std::vector<double> P1Interpolator::interpolate(const std::vector<double>& values, int ncomp,
                                                 const std::vector<double>& points, const TransferOptions& options,
                                                 TransferStats* stats) const {
-  if (ncomp < 1) throw InputError("P1 transfer: ncomp = " + std::to_string(ncomp) + " must be >= 1");
-  if (values.size() != static_cast<size_t>(mesh_.n_vertices()) * ncomp)
-    throw InputError("P1 transfer: " + std::to_string(values.size()) + " values for " +
-                     std::to_string(mesh_.n_vertices()) + " vertices with " + std::to_string(ncomp) + " components");
+  check_values(mesh_, values, ncomp);
   if (points.size() % 2 != 0) throw InputError("P1 transfer: odd number of point coordinates");
   const size_t n = points.size() / 2;
   std::vector<Index> order;
@@ -152,10 +159,7 @@ TetInterpolator::TetInterpolator(const Mesh& mesh)
 std::vector<double> TetInterpolator::interpolate(const std::vector<double>& values, int ncomp,
                                                  const std::vector<double>& points, const TransferOptions& options,
                                                  TransferStats* stats) const {
-  if (ncomp < 1) throw InputError("P1 transfer: ncomp = " + std::to_string(ncomp) + " must be >= 1");
-  if (values.size() != static_cast<size_t>(mesh_.n_vertices()) * ncomp)
-    throw InputError("P1 transfer: " + std::to_string(values.size()) + " values for " +
-                     std::to_string(mesh_.n_vertices()) + " vertices with " + std::to_string(ncomp) + " components");
+  check_values(mesh_, values, ncomp);
   if (points.size() % 3 != 0) throw InputError("P1 transfer: the number of point coordinates is not a multiple of 3");
   const size_t n = points.size() / 3;
   std::vector<Index> order;

@@ -12,12 +12,7 @@
 # run must beat a fixed uniform mesh with at least as many vertices by 4x in L1.
 source "$(dirname "$0")/lib/common.sh"
 
-run() {  # NAME PROBLEM-FILE [aniso solve options]: the report in $W/NAME.json
-  local name=$1 file=$2; shift 2
-  "$ANISO" solve "$file" -o "$W/$name" --json -v -1 "$@" >"$W/$name.json" 2>"$W/$name.err" \
-    || { fail "$name: exit $? $(cat "$W/$name.err")"; return 1; }
-  $PY -c "import json,sys; r=json.load(open(sys.argv[1])); print('%s: %.0f vertices on average (max %d), area error %.2e, L1 %.4g, %.1f s' % (sys.argv[2], r['vertices_mean'], r['vertices_max'], r['area_rel_error'], r['shape_error_l1'], r['seconds']))" "$W/$name.json" "$name"
-}
+source "$(dirname "$0")/lib/transport.sh"
 
 if run zalesak "$SRC/examples/zalesak.json"; then
   check_json zalesak "$(cat "$W/zalesak.json")" 'r["vertices_mean"] <= 10000' 'r["area_rel_error"] <= 0.01' 'r["shape_error_l1"] <= 25'
