@@ -610,10 +610,10 @@ double symmetric_difference(const TetCell& c, const double f[4], std::vector<Tet
     negative_part(t, g, scratch_g);
   }
   const double both = volume_of(scratch_g);
-  std::vector<TetCell> g_part;
   const double g[4] = {c[0].g, c[1].g, c[2].g, c[3].g};
-  negative_part(c, g, g_part);
-  return std::max(0.0, vf + volume_of(g_part) - 2 * both);
+  scratch_g.clear();  // its pieces are summed already: reused for g's own part
+  negative_part(c, g, scratch_g);
+  return std::max(0.0, vf + volume_of(scratch_g) - 2 * both);
 }
 
 /// The midpoint-refined children of a cell (4 corners and the octahedron cut along its diagonal

@@ -28,13 +28,7 @@ fi
 for name in deformation rotating_square; do
   run "$name" "$SRC/examples/$name.json" || continue
   n=$($PY -c "import json,math,sys; print(math.ceil(math.sqrt(json.load(open(sys.argv[1]))['vertices_mean'])))" "$W/$name.json")
-  $PY - "$SRC/examples/$name.json" "$W/${name}_fixed_problem.json" "$n" <<'PY'
-import json, sys
-p = json.load(open(sys.argv[1]))
-p["mesh"] = {"square": int(sys.argv[3])}
-p["interface"]["every"] = 0
-json.dump(p, open(sys.argv[2], "w"))
-PY
+  fixed_problem "$SRC/examples/$name.json" "$W/${name}_fixed_problem.json" square "$n"
   run "${name}_fixed" "$W/${name}_fixed_problem.json" || continue
   $PY - "$W/$name.json" "$W/${name}_fixed.json" "$name" <<'PY' && ok "$name: adapted beats the fixed grid by 4x in L1" || fail "$name: adapted against fixed"
 import json, sys

@@ -11,13 +11,7 @@ source "$(dirname "$0")/lib/transport.sh"
 if run enright "$SRC/examples/enright.json"; then
   check_json enright "$(cat "$W/enright.json")" 'r["area_rel_error"] < 1e-9' 'r["vertices_mean"] <= 30000' 'r["shape_error_l1"] > 0'
   n=$($PY -c "import json,math,sys; print(math.ceil(json.load(open(sys.argv[1]))['vertices_mean'] ** (1 / 3)) - 1)" "$W/enright.json")
-  $PY - "$SRC/examples/enright.json" "$W/fixed_problem.json" "$n" <<'PY'
-import json, sys
-p = json.load(open(sys.argv[1]))
-p["mesh"] = {"cube": int(sys.argv[3])}
-p["interface"]["every"] = 0
-json.dump(p, open(sys.argv[2], "w"))
-PY
+  fixed_problem "$SRC/examples/enright.json" "$W/fixed_problem.json" cube "$n"
   if run fixed "$W/fixed_problem.json"; then
     $PY - "$W/enright.json" "$W/fixed.json" <<'PY' && ok "adapted beats the fixed grid by 3x in L1" || fail "adapted against fixed"
 import json, sys
