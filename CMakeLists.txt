@@ -19,6 +19,10 @@ option(ANISO_BENCH "Build the Google Benchmark kernels" ON)
 option(ANISO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 # libFuzzer harnesses (tests/fuzz, `make fuzz`): clang, every target instrumented for coverage
 # and with ASan + UBSan, the harnesses linking libFuzzer's main.
+# The Python module (python/: pybind11, numpy); its static libraries then need position-independent
+# code. Off in the sanitizer and fuzz builds: an instrumented extension needs its runtime preloaded
+# into the interpreter.
+option(ANISO_PYTHON "Build the Python module (pybind11)" ON)
 option(ANISO_FUZZ "Build the libFuzzer harnesses of the readers (clang)" OFF)
 if(ANISO_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
@@ -27,6 +31,13 @@ endif()
 if(ANISO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(ANISO_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  # PIC alone would let every exported function be interposed at load time, which stops GCC from
+  # inlining them inside their own library; nothing here is interposed
+  add_compile_options(-fno-semantic-interposition)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
@@ -71,9 +82,20 @@ aniso_layer(adapt DEPS aniso_model)
 aniso_layer(fem DEPS aniso_mesh aniso_expr Eigen3::Eigen)
 aniso_layer(pipeline DEPS aniso_adapt aniso_fem aniso_io aniso_metric aniso_expr)
 
+# What the command line and the Python module share: the reports (text and JSON), reading
+# inputs, planar meshes written in 3D, the Hessian metric's options (apps/aniso/report.cpp,
+# common.cpp, metric_options.cpp)
+add_library(aniso_frontend STATIC apps/aniso/report.cpp apps/aniso/common.cpp apps/aniso/metric_options.cpp)
+target_link_libraries(aniso_frontend PUBLIC aniso_pipeline CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_include_directories(aniso_frontend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps)
 file(GLOB app_srcs CONFIGURE_DEPENDS apps/aniso/*.cpp)
+list(REMOVE_ITEM app_srcs ${CMAKE_CURRENT_SOURCE_DIR}/apps/aniso/report.cpp ${CMAKE_CURRENT_SOURCE_DIR}/apps/aniso/common.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/apps/aniso/metric_options.cpp)
 add_executable(aniso ${app_srcs})
-target_link_libraries(aniso PRIVATE aniso_pipeline aniso_adapt aniso_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(aniso PRIVATE aniso_frontend aniso_pipeline aniso_adapt aniso_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(ANISO_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(ANISO_TESTS)
   enable_testing()

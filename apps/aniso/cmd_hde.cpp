@@ -118,16 +118,7 @@ int run_hde(HdeArgs& a) {
   }
   batch.commit();
   if (a.json) {
-    nlohmann::json j;
-    j["after"] = summary_json(r.after);
-    j["scales"] = {{"s_f", r.scales.s_f}, {"s_g", r.scales.s_g}, {"length", r.scales.length}};
-    j["anisotropy"] = {{"max", r.anisotropy_max}, {"mean", r.anisotropy_mean}};
-    j["sigma"] = {{"max", r.sigma_max}, {"mean", r.sigma_mean}};
-    nlohmann::json cycles = nlohmann::json::array();
-    for (const HdeCycle& c : r.cycles)
-      cycles.push_back({{"elements", c.elements}, {"s_f", c.s_f}, {"length", c.length}, {"lifted_area", c.lifted_area},
-                        {"in_band", c.in_band}, {"quality_min", c.quality_min}, {"seconds", c.seconds}});
-    j["cycles"] = cycles;
+    nlohmann::json j = hde_report_json(r);
     j["seconds_total"] = total.seconds();
     j["targets_met"] = r.unmet.empty();
     std::printf("%s\n", j.dump().c_str());

@@ -11,6 +11,7 @@
 #include "io/svg.hpp"
 #include "io/vtu.hpp"
 #include "pipeline/solve_loop.hpp"
+#include "report.hpp"
 
 namespace aniso::cli {
 
@@ -27,32 +28,6 @@ struct SolveArgs {
   int verbose = 1;
 };
 
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-nlohmann::json report_json(const ProblemFile& pf, const SolveLoopResult& r) {
-  nlohmann::json j;
-  j["problem"] = pf.path;
-  j["name"] = pf.name;
-  j["method"] = pf.loop.method == AdaptMethod::kMetric ? "metric" : "hde";
-  j["target"] = pf.loop.target;
-  j["elements"] = r.mesh.n_cells();
-  j["vertices"] = r.mesh.n_vertices();
-  j["e_tot"] = number(r.e_tot);
-  j["sigma_max"] = number(r.sigma_max);
-  j["sigma_mean"] = number(r.sigma_mean);
-  j["seconds"] = r.seconds;
-  if (!r.unmet.empty()) j["unmet"] = r.unmet;
-  nlohmann::json cycles = nlohmann::json::array();
-  for (const SolveCycle& c : r.cycles)
-    cycles.push_back({{"cycle", c.cycle}, {"elements", c.elements}, {"vertices", c.vertices},
-                      {"requested", c.requested}, {"change", number(c.change)}, {"e_tot", number(c.error)},
-                      {"sigma_max", number(c.sigma_max)},
-                      {"seconds", {{"solve", c.solve_s}, {"recover", c.recover_s}, {"metric", c.metric_s},
-                                   {"adapt", c.adapt_s}, {"transfer", c.transfer_s}}}});
-  j["cycles"] = cycles;
-  return j;
-}
-
 /// Writes a text file through the batch (temporary, renamed at commit).
 void write_text(OutputBatch& batch, const std::string& path, const std::string& text) {
   const std::string tmp = batch.add(path);
@@ -60,23 +35,6 @@ void write_text(OutputBatch& batch, const std::string& path, const std::string& 
   if (!f) throw InputError(path, 0, "cannot write the file");
   std::fputs(text.c_str(), f);
   if (std::fclose(f) != 0) throw InputError(path, 0, "cannot write the file");
-}
-
-/// The keys every time-dependent run reports (the names).
-nlohmann::json time_run_report(const ProblemFile& pf, int steps, double dt, int remeshes, double vertices_mean,
-                               Index vertices_max, const Mesh& last, double seconds) {
-  nlohmann::json j;
-  j["problem"] = pf.path;
-  j["name"] = pf.name;
-  j["steps"] = steps;
-  j["dt"] = dt;
-  j["remeshes"] = remeshes;
-  j["vertices_mean"] = vertices_mean;
-  j["vertices_max"] = vertices_max;
-  j["vertices"] = last.n_vertices();
-  j["elements"] = last.n_cells();
-  j["seconds"] = seconds;
-  return j;
 }
 
 /// A ParaView time series: OUTDIR/series/step_NNNNNN.vtu per saved step and the series.pvd index.
@@ -107,31 +65,6 @@ class TimeSeries {
   OutputBatch& batch_;
   std::string outdir_, entries_;
 };
-
-nlohmann::json transport_report(const ProblemFile& pf, const TransportResult& r) {
-  nlohmann::json j = time_run_report(pf, r.steps, r.dt, r.remeshes, r.vertices_mean, r.vertices_max, r.mesh, r.seconds);
-  j["moving_nodes"] = pf.interface.moving_nodes;
-  j["moves"] = r.moves;
-  j["fallbacks"] = r.fallbacks;
-  j["area_start"] = r.area_start;
-  j["area_end"] = r.area_end;
-  j["area_rel_error"] = r.area_rel_error;
-  j["mass_correction"] = pf.transport->mass_correction;
-  // the largest shift of the mass correction in one step: how far (a length, φ being a distance)
-  // one step's interpolation moved the interface on average
-  j["largest_shift"] = 0.0;
-  for (const TransportStep& s : r.history) j["largest_shift"] = std::max(j["largest_shift"].get<double>(), std::fabs(s.shift));
-  j["shape_error_l1"] = r.shape_error_l1 >= 0 ? nlohmann::json(r.shape_error_l1) : nlohmann::json(nullptr);
-  if (r.phi.size() > 1) {  // a multidomain problem: per level set as well
-    j["level_sets"] = r.phi.size();
-    j["areas_start"] = r.areas_start;
-    j["areas_end"] = r.areas_end;
-    nlohmann::json errors = nlohmann::json::array();
-    for (double e : r.shape_errors) errors.push_back(e >= 0 ? nlohmann::json(e) : nlohmann::json(nullptr));
-    j["shape_errors_l1"] = errors;
-  }
-  return j;
-}
 
 /// The steps a time-dependent run saves: every save_every (else every 10 when frames are asked
 /// for), and the last.
@@ -212,7 +145,7 @@ int run_transport_problem(const SolveArgs& a, const ProblemFile& pf) {
   write_vtu(batch.add(stem + ".vtu"), r.mesh, phi_arrays(r.phi), {});
   series.write_index();
   write_text(batch, (fs::path(a.outdir) / "history.csv").string(), csv);
-  const nlohmann::json report = transport_report(pf, r);
+  const nlohmann::json report = transport_report_json(pf, r);
   write_text(batch, (fs::path(a.outdir) / "report.json").string(), report.dump(2) + "\n");
   batch.commit();
   if (a.json)
@@ -283,16 +216,7 @@ int run_wave_problem(const SolveArgs& a, const ProblemFile& pf) {
   write_vtu(batch.add(stem + ".vtu"), r.mesh, {{"u", 1, r.state.u}}, {});
   series.write_index();
   write_text(batch, (fs::path(a.outdir) / "history.csv").string(), csv);
-  nlohmann::json j = time_run_report(pf, r.steps, r.dt, r.remeshes, r.vertices_mean, r.vertices_max, r.mesh, r.seconds);
-  j["equation"] = w.solver.equation == TimeEquation::kHeat ? "heat" : "wave";
-  j["energy_end"] = r.energy_end;  // the heat equation's is ½∫u²
-  j["energy_lost_max"] = r.energy_lost_max;
-  j["energy_lost_total"] = r.energy_lost_total;
-  j["l2_rel_error"] = l2 >= 0 ? nlohmann::json(l2) : nlohmann::json(nullptr);
-  if (pf.reference) {
-    j["reference_vertices"] = pf.reference->n_vertices();
-    j["reference_seconds"] = reference_seconds;
-  }
+  const nlohmann::json j = wave_report_json(pf, r, l2, reference_seconds);
   write_text(batch, (fs::path(a.outdir) / "report.json").string(), j.dump(2) + "\n");
   batch.commit();
   if (a.json)
@@ -339,7 +263,7 @@ int run_solve(const SolveArgs& a) {
   u.kind = VertexField::kScalar;
   u.ncomp = 1;
   u.values = r.u;
-  const nlohmann::json report = report_json(pf, r);
+  const nlohmann::json report = solve_report_json(pf, r);
   OutputBatch batch;
   write_mesh(batch.add(stem + ".mesh"), r.mesh);
   // u as u.sol, not solution.sol: beside solution.mesh that name would be read as its metric

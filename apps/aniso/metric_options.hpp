@@ -1,7 +1,7 @@
 #pragma once
 /// Command-line options shared by `aniso metric` and `aniso adapt --function`: how a Hessian
 /// becomes a metric (target count or error, norm, value or gradient error, BAMG spellings) and
-/// where the Hessian comes from. Defined in cmd_metric.cpp.
+/// where the Hessian comes from. Registered in cmd_metric.cpp, the rest in metric_options.cpp.
 #include <limits>
 #include <string>
 
@@ -31,6 +31,9 @@ void add_hessian_options(CLI::App* app, HessianCliArgs& a, bool with_bounds);
 /// The metric options from the parsed arguments. Throws InputError naming the option: --target
 /// or --err ≤ 0, --norm ≤ 0, --error-norm linf with a finite --norm, neither --target nor --err.
 HessianMetricOptions hessian_metric_options(const HessianCliArgs& a);
+/// The same with the options' presence given (the Python module's keywords; the CLI's
+/// overload reads them from the registered options).
+HessianMetricOptions hessian_metric_options(const HessianCliArgs& a, bool has_target, bool has_err, bool has_norm);
 
 /// Where the Hessian of a function comes from (--hessian, --recovery, --no-check).
 FunctionHessianOptions function_hessian_options(const HessianCliArgs& a, int dim);

@@ -9,6 +9,11 @@
 
 namespace aniso {
 struct SurfaceDistance;  // adapt/adapt_surface.hpp
+struct ProblemFile;      // pipeline/problem_file.hpp
+struct SolveLoopResult;  // pipeline/solve_loop.hpp
+struct HdeResult;        // pipeline/hde.hpp
+struct TransportResult;  // pipeline/transport_loop.hpp
+struct WaveResult;       // pipeline/wave_loop.hpp
 }
 
 namespace aniso::cli {
@@ -44,6 +49,16 @@ AdaptRun adapt_run(const Result& r) {
 nlohmann::json adapt_report_json(const AdaptRun& r, const PhaseTimes& times, double total_seconds);
 std::string adapt_report_text(const AdaptRun& r, const PhaseTimes& times, double total_seconds,
                               const std::string& input, const std::string& output);
+
+/// The report of a steady solve → adapt loop (`aniso solve --json`, report.json, Python's solve).
+nlohmann::json solve_report_json(const ProblemFile& pf, const SolveLoopResult& r);
+
+/// The reports of a level-set transport and of a wave (or heat) run; `l2` < 0: no reference.
+nlohmann::json transport_report_json(const ProblemFile& pf, const TransportResult& r);
+nlohmann::json wave_report_json(const ProblemFile& pf, const WaveResult& r, double l2, double reference_seconds);
+
+/// The report of a planar or volume HDE run but its closing members (`aniso hde --json`, Python's hde).
+nlohmann::json hde_report_json(const HdeResult& r);
 
 /// `dir/name.mesh` → `dir/name.o.mesh` (MMG's default output name).
 std::string default_output_path(const std::string& input);

@@ -306,6 +306,14 @@ AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric
   ao.insert = opt.insert;
   ao.swap = opt.swap;
   ao.move = opt.move;
+  if (opt.on_phase) {
+    // after the check of --check (if any), so that progress is only reported of valid meshes
+    auto check = std::move(ao.after_phase);
+    ao.after_phase = [check, &opt](const SimplexMesh<D, D>& m, const char* phase) {
+      if (check) check(m, phase);
+      opt.on_phase(phase, m.n_cells(), m.n_vertices());
+    };
+  }
   if (opt.freeze_boundary) freeze_boundary(work);
   res.times.add("setup", sw.seconds());
   EngineRun run = run_engine(

@@ -6,6 +6,7 @@
 /// [hmin, hmax] and the aspect limit, limit its gradation on the input mesh, make the (clipped,
 /// graded) input the background field, adapt, and return the new mesh with the field sampled
 /// at its vertices.
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -48,6 +49,9 @@ struct AdaptToMetricOptions {
   bool freeze_boundary = false;
   std::string mesh_source = "input mesh";  ///< names the mesh in error messages
   Log log;
+  /// Progress of a long run (the Python module's callback): called after every engine phase
+  /// with its name and the mesh's current cell and vertex counts. May throw to stop the run.
+  std::function<void(const char* phase, Index cells, Index vertices)> on_phase;
 };
 
 struct AdaptToMetricResult {

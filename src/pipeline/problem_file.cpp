@@ -342,14 +342,17 @@ ProblemFile read_problem_file(const std::string& path) {
   if (!in) throw InputError(path, 0, "cannot open the problem file");
   std::stringstream text;
   text << in.rdbuf();
+  return read_problem_text(text.str(), path);
+}
+
+ProblemFile read_problem_text(const std::string& text, const std::string& path) {
   json j;
   try {
-    j = json::parse(text.str());
+    j = json::parse(text);
   } catch (const json::parse_error& e) {
     // nlohmann reports the byte offset; give the line as the other readers do
-    const std::string s = text.str();
-    const size_t at = std::min<size_t>(e.byte, s.size());
-    const long line = 1 + static_cast<long>(std::count(s.begin(), s.begin() + static_cast<long>(at), '\n'));
+    const size_t at = std::min<size_t>(e.byte, text.size());
+    const long line = 1 + static_cast<long>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
     throw InputError(path, line, "not valid JSON");
   } catch (const json::exception& e) {
     // the parser's other refusal: a number beyond double (4e400, found by fuzzing), which

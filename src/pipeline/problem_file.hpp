@@ -81,5 +81,9 @@ struct ProblemFile {
 
 /// Reads and validates a problem file. Throws InputError naming the file and the key.
 ProblemFile read_problem_file(const std::string& path);
+/// The same from the file's text (the Python module's dictionaries): `path` names it in
+/// messages and its folder is where relative mesh paths start ("" or a bare name: the current
+/// folder).
+ProblemFile read_problem_text(const std::string& text, const std::string& path);
 
 }  // namespace aniso
