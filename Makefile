@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all build deps test test-fast sanitize test-index64 fuzz demo bench clean
+.PHONY: all build deps python test test-fast sanitize test-index64 fuzz demo bench clean
 
 all: build
 
@@ -17,6 +17,10 @@ build: $(BUILD)/CMakeCache.txt
 deps:
 	@./scripts/install-deps.sh
 
+# The Python module (also built by `make`): import it with PYTHONPATH=build/python
+python: deps build
+	@echo "the module: PYTHONPATH=$(abspath $(BUILD))/python python3 -c 'import aniso'"
+
 # The whole suite, slow acceptance cases included; non-zero exit on any failure.
 test: deps build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
@@ -28,7 +32,7 @@ test-fast: deps build
 # The suite but its slow cases, built with AddressSanitizer + UndefinedBehaviorSanitizer in its own
 # folder (CI runs it after `make test`).
 sanitize: deps
-	cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANISO_SANITIZE=ON -DANISO_BENCH=OFF
+	cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANISO_SANITIZE=ON -DANISO_BENCH=OFF -DANISO_PYTHON=OFF
 	cmake --build build-sanitize -j$(JOBS)
 	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j$(JOBS) -LE slow
 
@@ -43,7 +47,7 @@ test-index64: deps
 #   build-fuzz/bin/fuzz_gmsh -max_total_time=600 tests/fuzz/corpus/msh
 fuzz:
 	@./scripts/install-deps.sh fuzz
-	CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANISO_FUZZ=ON -DANISO_TESTS=OFF \
+	CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANISO_FUZZ=ON -DANISO_TESTS=OFF -DANISO_PYTHON=OFF \
 	  -DANISO_BENCH=OFF -DANISO_WERROR=OFF
 	cmake --build build-fuzz -j$(JOBS)
 

@@ -10,12 +10,16 @@
 #             and acceptance scripts use for cross-checks when ../shared is beside the clone;
 #             python3-meshio (an independent reader of the .msh and .vtu files Aniso writes);
 #             python3-scipy for ../shared/tools/surfcheck.py (its k-d tree), the same way
+#   python:   pybind11-dev and python3-dev (the `aniso` module, python/), python3-numpy (its
+#             arrays), python3-pytest (its tests, run by `make test`), python3-setuptools
+#             (`pip install .` builds through CMake with it, no download; pyproject.toml)
 #   bench:    Google Benchmark (kernels); freefem++ (BAMG side by side) is installed by bench/ itself
 #   fuzz:     (`install-deps.sh fuzz`, by `make fuzz` only) clang and libclang-rt-14-dev (libFuzzer
 #             and the sanitizer runtimes for clang): libFuzzer is clang's, GCC has none
 set -eu
 pkgs="cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev libeigen3-dev libcli11-dev \
-nlohmann-json3-dev zlib1g-dev python3-numpy python3-meshio python3-scipy bc"
+nlohmann-json3-dev zlib1g-dev python3-numpy python3-meshio python3-scipy bc \
+pybind11-dev python3-dev python3-pytest python3-setuptools python3-pip python3-venv"
 [ "${1:-}" = fuzz ] && pkgs="$pkgs clang libclang-rt-14-dev"
 missing=""
 for p in $pkgs; do

@@ -53,3 +53,16 @@ foreach(t ${acc_tests})
   add_test(NAME acceptance.${tname} COMMAND bash ${t} $<TARGET_FILE:aniso> ${PROJECT_SOURCE_DIR})
   set_tests_properties(acceptance.${tname} PROPERTIES LABELS "acceptance;slow" TIMEOUT 600)
 endforeach()
+
+# The Python module's tests (pytest, Debian's python3-pytest), one ctest case per file, with the
+# package imported from the build and the command line beside it (the bit-for-bit comparisons)
+if(TARGET _aniso)
+  file(GLOB py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(t ${py_tests})
+    get_filename_component(tname ${t} NAME_WE)
+    add_test(NAME python.${tname} COMMAND ${ANISO_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python.${tname} PROPERTIES LABELS python TIMEOUT 300
+                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;ANISO_BIN=$<TARGET_FILE:aniso>;PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()
