@@ -74,3 +74,15 @@ def test_hessian_metric_is_the_command_lines(tmp_path, cli):
     assert r.returncode in (0, 1), r.stderr
     m = aniso.metric.hessian(mesh, u, target=2000)
     assert np.array_equal(m, aniso.read(str(tmp_path / "m.solb")))
+
+
+def test_surface_bit_for_bit(tmp_path, cli):
+    """A surface to its curvature metric on its exact geometry (the torus), both ways."""
+    assert cli("generate", "torus", 6, "-o", tmp_path / "in.meshb").returncode == 0
+    torus = "(sqrt(x^2 + y^2) - 1)^2 + z^2 - 0.0625"
+    r = cli("adapt", tmp_path / "in.meshb", "--surface", torus, "--hausd", 0.005, "-o", tmp_path / "cli.meshb", "-v", "0")
+    assert r.returncode in (0, 1), r.stderr
+    out, metric, report = aniso.adapt(aniso.read(str(tmp_path / "in.meshb")), surface=torus, hausd=0.005)
+    assert out.kind == "surface" and report["distance"]["to_surface_max"] < 0.01
+    same_mesh(out, aniso.read(str(tmp_path / "cli.meshb")))
+    assert np.array_equal(metric, aniso.read(str(tmp_path / "cli.solb")))
