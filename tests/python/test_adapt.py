@@ -145,3 +145,23 @@ def test_planar_mesh_in_3d_is_adapted_as_planar():
     assert out.kind == "surface" and out.check() == []
     assert np.all(out.points[:, 2] == 2.0) and out.n_cells > m.n_cells
     assert metric.shape == (out.n_vertices, 6)
+
+
+def test_two_threads_adapt_at_once_as_one_does_alone():
+    """The library keeps no global state: two runs in two threads (the GIL released) give the
+    meshes the same runs give one after the other."""
+    m = square_mesh(16)
+    metrics = [linear_metric(m.points), linear_metric(m.points)[:, [2, 1, 0]]]
+    alone = [aniso.adapt(m, x)[0] for x in metrics]
+    results = [None, None]
+
+    def run(i):
+        results[i] = aniso.adapt(m, metrics[i])[0]
+
+    threads = [threading.Thread(target=run, args=(i,)) for i in (0, 1)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for a, b in zip(alone, results):
+        assert np.array_equal(a.points, b.points) and np.array_equal(a.cells, b.cells)
