@@ -125,17 +125,15 @@ pyb::tuple adapt(const Mesh& loaded, pyb::handle metric, const pyb::kwargs& kw) 
   AdaptKeywords k = read_adapt_keywords(kw);
   CapturedLog cap(k.verbose);
   k.opt.log = cap.log;
-  if (loaded.dim == 3 && loaded.n_tetrahedra() == 0 && loaded.n_triangles() > 0) {
-    const cli::FlatMesh probe = cli::flatten_if_planar(loaded);
-    if (!probe.flat) {
-      pyb::tuple out = adapt_surface_mesh(loaded, metric, k, cap);
-      cap.emit();
-      return out;
-    }
+  // a planar mesh in 3D (z = c everywhere) is adapted as the planar mesh it is, as the CLI does;
+  // another triangle mesh in 3D is a surface
+  const cli::FlatMesh flat = cli::flatten_if_planar(loaded);
+  if (loaded.dim == 3 && loaded.n_tetrahedra() == 0 && loaded.n_triangles() > 0 && !flat.flat) {
+    pyb::tuple out = adapt_surface_mesh(loaded, metric, k, cap);
+    cap.emit();
+    return out;
   }
   Stopwatch total;
-  // a planar mesh in 3D (z = c everywhere) is adapted as the planar mesh it is, as the CLI does
-  const cli::FlatMesh flat = cli::flatten_if_planar(loaded);
   const Mesh& in = flat.flat ? flat.mesh : loaded;
   std::vector<double> m;
   std::string source = "metric";
@@ -170,12 +168,12 @@ pyb::tuple adapt(const Mesh& loaded, pyb::handle metric, const pyb::kwargs& kw) 
 /// The function of hde(): an expression (exact derivatives), vertex values (a P1 field) or a
 /// callable f(x, y[, z]) on numpy arrays, sampled at the vertices (then a P1 field too).
 std::vector<double> sampled(const Mesh& mesh, pyb::handle f) {
-  pyb::object x = pyb::module_::import("numpy").attr("ascontiguousarray");
-  pyb::array_t<double> pts = give(std::vector<double>(mesh.xyz), {mesh.n_vertices(), mesh.dim});
+  // one contiguous array per coordinate, as numpy code expects f(x, y) to be called
   pyb::tuple args(mesh.dim);
   for (int i = 0; i < mesh.dim; ++i) {
-    pyb::object column = pts[pyb::make_tuple(pyb::slice(pyb::none(), pyb::none(), pyb::none()), i)];
-    args[i] = x(column);
+    std::vector<double> column(static_cast<size_t>(mesh.n_vertices()));
+    for (Index v = 0; v < mesh.n_vertices(); ++v) column[v] = mesh.point(v)[i];
+    args[i] = give1(std::move(column));
   }
   pyb::object values = pyb::reinterpret_borrow<pyb::object>(f)(*args);
   return vertex_values(values, "f(points)", mesh);
