@@ -21,15 +21,6 @@
 
 namespace aniso::cli {
 
-namespace {
-/// A number as a message shows it: 0.5, 1e-06, -2 (not 0.500000).
-std::string num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
-}
-}  // namespace
-
 void add_hessian_options(CLI::App* app, HessianCliArgs& a, bool with_bounds) {
   a.target_opt = app->add_option("--target", a.target, "element count N of the metric's unit mesh (L^p optimum)");
   a.err_opt = app->add_option("--err", a.err, "max-norm interpolation error ε instead of a count (BAMG's -err)")
@@ -80,7 +71,7 @@ std::vector<double> read_scalar_field(const Mesh& mesh, const std::string& path,
     if (f.kind != VertexField::kScalar) continue;
     for (Index v = 0; v < f.size(); ++v)
       if (!std::isfinite(f.values[v]))
-        throw InputError(path, 0, "vertex " + std::to_string(v + 1) + ": value " + num(f.values[v]) + " is not finite");
+        throw InputError(path, 0, "vertex " + std::to_string(v + 1) + ": value " + number(f.values[v]) + " is not finite");
     return f.values;
   }
   throw InputError(path, 0, "holds no scalar field");

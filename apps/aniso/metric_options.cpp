@@ -4,19 +4,11 @@
 #include <cstdio>
 #include <limits>
 
+#include "cli.hpp"
 #include "core/error.hpp"
 #include "metric_options.hpp"
 
 namespace aniso::cli {
-
-namespace {
-/// A number as a message shows it: 0.5, 1e-06, -2 (not 0.500000).
-std::string num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
-}
-}  // namespace
 
 Expression parse_function_option(const std::string& text, const std::string& option) {
   try {
@@ -49,10 +41,10 @@ FunctionHessianOptions function_hessian_options(const HessianCliArgs& a, int dim
 
 HessianMetricOptions hessian_metric_options(const HessianCliArgs& a, bool has_target, bool has_err, bool has_norm) {
   HessianMetricOptions o;
-  if (has_target && !(a.target > 0)) throw InputError("--target", 0, "the element count must be > 0 (got " + num(a.target) + ")");
-  if (has_err && !(a.err > 0)) throw InputError("--err", 0, "the error must be > 0 (got " + num(a.err) + ")");
+  if (has_target && !(a.target > 0)) throw InputError("--target", 0, "the element count must be > 0 (got " + number(a.target) + ")");
+  if (has_err && !(a.err > 0)) throw InputError("--err", 0, "the error must be > 0 (got " + number(a.err) + ")");
   if (!has_target && !has_err) throw InputError("--target", 0, "give an element count (--target N) or an error (--err ε)");
-  if (has_norm && !(a.norm > 0)) throw InputError("--norm", 0, "the norm exponent p must be > 0 (got " + num(a.norm) + ")");
+  if (has_norm && !(a.norm > 0)) throw InputError("--norm", 0, "the norm exponent p must be > 0 (got " + number(a.norm) + ")");
   o.quantity = a.error_norm == "h1" ? ErrorQuantity::kGradient : ErrorQuantity::kValue;
   o.norm = a.norm;
   if (a.error_norm == "linf" || (has_err && !has_norm)) {

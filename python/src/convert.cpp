@@ -5,18 +5,13 @@
 #include <cstdio>
 #include <limits>
 
+#include "aniso/cli.hpp"
 #include "core/error.hpp"
 #include "metric/spd.hpp"
 
 namespace aniso::py {
 
 namespace {
-
-std::string num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
-}
 
 /// The object as a numpy array (lists too), or InputError naming it.
 pyb::array as_array(pyb::handle obj, const std::string& name) {
@@ -63,7 +58,7 @@ std::vector<double> finite_rows(pyb::handle obj, const std::string& name, long r
                                   "), got " + shape_text(a));
   std::vector<double> v = doubles(a, name);
   for (size_t k = 0; k < v.size(); ++k)
-    if (!std::isfinite(v[k])) throw InputError(name, 0, entry(name, k, a.shape(1)) + " is not finite (" + num(v[k]) + ")");
+    if (!std::isfinite(v[k])) throw InputError(name, 0, entry(name, k, a.shape(1)) + " is not finite (" + cli::number(v[k]) + ")");
   if (found_cols) *found_cols = static_cast<int>(a.shape(1));
   return v;
 }
@@ -116,7 +111,7 @@ std::vector<double> vertex_values(pyb::handle obj, const std::string& name, cons
     throw InputError(name, 0, "expected one value per vertex, shape (" + std::to_string(mesh.n_vertices()) + ",), got " + shape_text(a));
   std::vector<double> v = doubles(a, name);
   for (size_t k = 0; k < v.size(); ++k)
-    if (!std::isfinite(v[k])) throw InputError(name, 0, entry(name, k, 0) + " is not finite (" + num(v[k]) + ")");
+    if (!std::isfinite(v[k])) throw InputError(name, 0, entry(name, k, 0) + " is not finite (" + cli::number(v[k]) + ")");
   return v;
 }
 
@@ -125,14 +120,14 @@ std::vector<double> metric_rows(pyb::handle obj, const std::string& name, const 
   auto isotropic = [&](const std::vector<double>& h) {
     std::vector<double> m(n * s, 0.0);
     for (size_t v = 0; v < n; ++v) {
-      if (!(h[v] > 0)) throw InputError(name, 0, entry(name, v, 0) + " = " + num(h[v]) + " is not a size (> 0)");
+      if (!(h[v] > 0)) throw InputError(name, 0, entry(name, v, 0) + " = " + cli::number(h[v]) + " is not a size (> 0)");
       for (int i = 0; i < d; ++i) m[v * s + static_cast<size_t>(i * (i + 3) / 2)] = 1.0 / (h[v] * h[v]);
     }
     return m;
   };
   if (pyb::isinstance<pyb::float_>(obj) || pyb::isinstance<pyb::int_>(obj)) {
     const double h = obj.cast<double>();
-    if (!(h > 0) || !std::isfinite(h)) throw InputError(name, 0, "the size " + num(h) + " is not positive and finite");
+    if (!(h > 0) || !std::isfinite(h)) throw InputError(name, 0, "the size " + cli::number(h) + " is not positive and finite");
     return isotropic(std::vector<double>(n, h));
   }
   const pyb::array a = as_array(obj, name);
@@ -153,7 +148,7 @@ std::vector<double> metric_rows(pyb::handle obj, const std::string& name, const 
           if (!std::isfinite(x) || !std::isfinite(y))
             throw InputError(name, 0, name + "[" + std::to_string(v) + "] is not finite");
           if (std::fabs(x - y) > 1e-12 * (std::fabs(x) + std::fabs(y)))
-            throw InputError(name, 0, name + "[" + std::to_string(v) + "] is not symmetric (" + num(x) + " against " + num(y) + ")");
+            throw InputError(name, 0, name + "[" + std::to_string(v) + "] is not symmetric (" + cli::number(x) + " against " + cli::number(y) + ")");
           m[v * s + static_cast<size_t>(i * (i + 1) / 2 + j)] = 0.5 * (x + y);
         }
     }
