@@ -81,6 +81,11 @@ aniso_layer(model DEPS aniso_metric aniso_mesh)
 aniso_layer(adapt DEPS aniso_model)
 aniso_layer(fem DEPS aniso_mesh aniso_expr Eigen3::Eigen)
 aniso_layer(pipeline DEPS aniso_adapt aniso_fem aniso_io aniso_metric aniso_expr)
+# Distributed adaptation by parts (METIS: Debian's libmetis-dev, which ships no CMake config)
+find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
+find_library(METIS_LIBRARY metis REQUIRED)
+aniso_layer(parallel DEPS aniso_adapt ${METIS_LIBRARY})
+target_include_directories(aniso_parallel PRIVATE ${METIS_INCLUDE_DIR})
 
 # What the command line and the Python module share: the reports (text and JSON), reading
 # inputs, planar meshes written in 3D, the Hessian metric's options (apps/aniso/report.cpp,
@@ -92,7 +97,15 @@ file(GLOB app_srcs CONFIGURE_DEPENDS apps/aniso/*.cpp)
 list(REMOVE_ITEM app_srcs ${CMAKE_CURRENT_SOURCE_DIR}/apps/aniso/report.cpp ${CMAKE_CURRENT_SOURCE_DIR}/apps/aniso/common.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/apps/aniso/metric_options.cpp)
 add_executable(aniso ${app_srcs})
-target_link_libraries(aniso PRIVATE aniso_frontend aniso_pipeline aniso_adapt aniso_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(aniso PRIVATE aniso_frontend aniso_parallel aniso_pipeline aniso_adapt aniso_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+# `mpirun -np K aniso adapt` (apps/aniso/mpi.cpp) with Debian's OpenMPI when it is there
+# (off in the sanitizer build: OpenMPI's runtime leaks by design, which LeakSanitizer reports)
+option(ANISO_MPI "Build `aniso` with MPI (distributed adaptation under mpirun)" ON)
+if(ANISO_MPI AND NOT ANISO_FUZZ)
+  find_package(MPI COMPONENTS CXX REQUIRED)
+  target_compile_definitions(aniso PRIVATE ANISO_MPI)
+  target_link_libraries(aniso PRIVATE MPI::MPI_CXX)
+endif()
 if(ANISO_PYTHON)
   add_subdirectory(python)
 endif()

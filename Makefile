@@ -32,7 +32,7 @@ test-fast: deps build
 # The suite but its slow cases, built with AddressSanitizer + UndefinedBehaviorSanitizer in its own
 # folder (CI runs it after `make test`).
 sanitize: deps
-	cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANISO_SANITIZE=ON -DANISO_BENCH=OFF -DANISO_PYTHON=OFF
+	cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANISO_SANITIZE=ON -DANISO_BENCH=OFF -DANISO_PYTHON=OFF -DANISO_MPI=OFF
 	cmake --build build-sanitize -j$(JOBS)
 	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j$(JOBS) -LE slow
 

@@ -13,13 +13,16 @@
 #   python:   pybind11-dev and python3-dev (the `aniso` module, python/), python3-numpy (its
 #             arrays), python3-pytest (its tests, run by `make test`), python3-setuptools
 #             (`pip install .` builds through CMake with it, no download; pyproject.toml)
+#   scale:    libmetis-dev (the partitions of distributed adaptation), libopenmpi-dev and
+#             openmpi-bin (`mpirun -np K aniso adapt`; tests/cli/mpi_cli.sh runs K = 1, 2, 4)
 #   bench:    Google Benchmark (kernels); freefem++ (BAMG side by side) is installed by bench/ itself
 #   fuzz:     (`install-deps.sh fuzz`, by `make fuzz` only) clang and libclang-rt-14-dev (libFuzzer
 #             and the sanitizer runtimes for clang): libFuzzer is clang's, GCC has none
 set -eu
 pkgs="cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev libeigen3-dev libcli11-dev \
 nlohmann-json3-dev zlib1g-dev python3-numpy python3-meshio python3-scipy bc \
-pybind11-dev python3-dev python3-pytest python3-setuptools python3-pip python3-venv"
+pybind11-dev python3-dev python3-pytest python3-setuptools python3-pip python3-venv \
+libmetis-dev libopenmpi-dev openmpi-bin"
 [ "${1:-}" = fuzz ] && pkgs="$pkgs clang libclang-rt-14-dev"
 missing=""
 for p in $pkgs; do

@@ -38,6 +38,7 @@ aniso_test_layer(adapt DEPS aniso_adapt aniso_io)
 aniso_test_layer(fem DEPS aniso_fem aniso_io)
 aniso_test_layer(stress DEPS aniso_adapt aniso_io LABELS slow)  # the randomized stress driver (issue 15)
 aniso_test_layer(pipeline DEPS aniso_pipeline)
+aniso_test_layer(parallel DEPS aniso_parallel)
 
 # Command-line and acceptance tests are shell scripts run against the built binary.
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)

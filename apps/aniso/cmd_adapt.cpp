@@ -13,7 +13,9 @@
 #include "io/svg.hpp"
 #include "io/vtu.hpp"
 #include "metric/natural_metric.hpp"
+#include "parallel/distributed.hpp"
 #include "metric_options.hpp"
+#include "mpi.hpp"
 #include "pipeline/adapt_to_function.hpp"
 #include "report.hpp"
 
@@ -39,6 +41,8 @@ struct AdaptArgs {
   bool hausd_given = false;
   std::string parametric;      // --parametric "X; Y; Z" (of u, v)
   std::vector<double> domain;  // --domain u0 u1 v0 v1
+  DistributedOptions distributed;  // --parts K --rounds R: adaptation by parts (in turn, or on MPI ranks)
+  bool rank_files = false;         // under mpirun: each rank also writes its last part (OUT.<rank>.mesh)
 };
 
 /// aniso adapt --parametric "X; Y; Z" --domain u0 u1 v0 v1: the parameter rectangle meshed to
@@ -273,7 +277,9 @@ std::vector<double> run_metric(const AdaptArgs& a, const Mesh& in, std::string* 
 }
 
 int run_adapt(AdaptArgs& a) {
-  if (a.defaults) return print_defaults();
+  if (a.defaults) return mpi_world().rank > 0 ? kDone : print_defaults();
+  if (mpi_world().size > 1 && (!a.parametric.empty() || !a.function.empty()))
+    throw InputError("mpirun", 0, "a distributed run adapts a mesh to a metric (no --function or --parametric)");
   if (!a.parametric.empty()) {
     check_size_options(a);
     return run_adapt_parametric(a);
@@ -291,6 +297,15 @@ int run_adapt(AdaptArgs& a) {
   a.opt.mesh_source = a.input;
   a.opt.interpolation = a.interp == "size" ? MetricInterpolation::kSize : MetricInterpolation::kLogEuclidean;
   a.opt.hgrad_space = a.hgrad_space == "metric" ? GradationSpace::kMetric : GradationSpace::kMixed;
+  // under mpirun the ranks are the parts; ranks ≥ 1 adapt what rank 0 sends them
+  const MpiWorld& world = mpi_world();
+  if (world.size > 1) {
+    if (a.distributed.parts > 1 && a.distributed.parts != world.size)
+      throw InputError("--parts", 0, "under mpirun the parts are the ranks (-np " + std::to_string(world.size) + "): no --parts");
+    a.distributed.parts = world.size;
+    if (a.output.empty()) a.output = default_output_path(a.input);
+    if (world.rank > 0) return mpi_worker(part_options(a.opt), a.rank_files ? rank_file_path(a.output, world.rank) : "");
+  }
   Stopwatch total;
   Stopwatch sw;
   if (a.output.empty()) a.output = default_output_path(a.input);
@@ -301,6 +316,8 @@ int run_adapt(AdaptArgs& a) {
   if (loaded.dim == 3 && loaded.n_tetrahedra() == 0 && loaded.n_triangles() > 0 && !flat.flat) {
     for (const std::string& out : {a.output, sibling_sol_path(a.output), a.vtu})
       if (!out.empty()) check_output_is_not_input(out, a.input);
+    // (the other ranks wait for planar or volume parts)
+    if (world.size > 1) throw InputError(a.input, 0, "a surface mesh is not adapted by parts: run it without mpirun");
     return run_adapt_surface(a, loaded);
   }
   const Mesh& in = flat.flat ? flat.mesh : loaded;
@@ -318,7 +335,16 @@ int run_adapt(AdaptArgs& a) {
   }
   if (!a.svg.empty() && in.dim != 2) throw InputError("--svg", 0, "pictures are planar: use --vtu for a tetrahedral mesh");
   if (flat.flat) a.opt.log.info(1, a.input + ": triangles in the plane z = " + number(flat.z) + ": adapted as a planar mesh, written back in 3D");
-  AdaptToMetricResult res = adapt_to_metric(in, std::move(metric), metric_source, a.opt);
+  MeshPart own;  // rank 0's last part (--rank-files)
+  AdaptToMetricResult res =
+      a.distributed.parts > 1
+          ? adapt_distributed(in, std::move(metric), metric_source, a.opt, a.distributed,
+                              world.size > 1 ? mpi_part_adapter(&own) : PartAdapter(adapt_parts_in_turn))
+          : adapt_to_metric(in, std::move(metric), metric_source, a.opt);
+  if (world.size > 1) {
+    mpi_release_workers();
+    if (a.rank_files && own.mesh.n_cells() > 0) write_mesh(rank_file_path(a.output, 0), own.mesh);
+  }
 
   sw.restart();
   write_adapt_outputs(a, res.mesh, res.metric, &flat);
@@ -393,6 +419,11 @@ Command add_adapt(CLI::App& root) {
   app->add_option("--parametric", args->parametric,
                   "a parametric surface \"X; Y; Z\" of u, v, meshed in its parameter plane (no input mesh; with --domain)");
   app->add_option("--domain", args->domain, "--parametric: the parameter rectangle u0 u1 v0 v1")->expected(4);
+  app->add_option("--parts", args->distributed.parts,
+                  "adapt by K parts with frozen cuts, repartitioned every round (what mpirun -np K does, here in one process)");
+  app->add_option("--rounds", args->distributed.rounds, "--parts: rounds of (partition, adapt the parts, merge), default 3");
+  app->add_flag("--rank-files", args->rank_files, "under mpirun: each rank also writes its last part to OUT.<rank>.mesh");
+  app->add_option("--coarse", args->distributed.coarse, "--parts: first adapt the whole to sizes this many times larger (default 2; 1: no)");
   app->add_flag("--defaults", args->defaults, "print the parameters' defaults and exit (MMG's -val)");
   add_hessian_options(app, args->h, false);
   app->footer(

@@ -268,7 +268,8 @@ AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric
   AdaptToMetricResult res;
   Stopwatch sw;
   check_input_mesh(mesh, D, opt.mesh_source);
-  prepare_metric_field(mesh, D, metric, metric_source, opt);
+  if (opt.metric_prepared) check_metric_size(mesh, D, metric, metric_source);
+  else prepare_metric_field(mesh, D, metric, metric_source, opt);
   res.expected_elements = expected_element_count(D, metric_complexity(mesh, metric));
   const double limit = opt.max_memory_mb > 0 ? std::min(opt.max_elements, opt.max_memory_mb * 1e6 / kBytesPerElement[D])
                                              : opt.max_elements;
@@ -303,6 +304,7 @@ AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric
   ao.engine.collapse_max_new_length = std::min(ao.engine.collapse_max_new_length, opt.split_length);
   // a start much finer than the field keeps its own count as room (its collapses come first)
   ao.max_cells = std::max({kRunawayFactor * expected, 2.0 * work.n_cells(), 1000.0});
+  if (opt.max_passes > 0) ao.max_passes = opt.max_passes;
   ao.insert = opt.insert;
   ao.swap = opt.swap;
   ao.move = opt.move;
@@ -355,6 +357,18 @@ AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric
   if (mesh.dim == 3 && mesh.n_tetrahedra() > 0) return adapt_to_metric<3>(mesh, std::move(metric), metric_source, options);
   if (mesh.dim == 2 && mesh.n_tetrahedra() == 0) return adapt_to_metric<2>(mesh, std::move(metric), metric_source, options);
   throw InputError(options.mesh_source, 0, not_adaptable(mesh));
+}
+
+void prepare_adaptation_input(const Mesh& mesh, int dim, std::vector<double>& metric, const std::string& metric_source,
+                              const AdaptToMetricOptions& options) {
+  check_input_mesh(mesh, dim, options.mesh_source);
+  prepare_metric_field(mesh, dim, metric, metric_source, options);
+  // the runaway guard on the whole (the parts of a distributed run each ask for less)
+  const double expected = expected_element_count(dim, metric_complexity(mesh, metric));
+  const double limit = options.max_memory_mb > 0 ? std::min(options.max_elements, options.max_memory_mb * 1e6 / kBytesPerElement[dim])
+                                                 : options.max_elements;
+  if (dim == 3) refuse_too_many<3>(mesh, metric, metric_source, expected, limit);
+  else refuse_too_many<2>(mesh, metric, metric_source, expected, limit);
 }
 
 MeshSummary summarize_with_metric(const Mesh& mesh, const std::vector<double>& metric) {

@@ -47,6 +47,12 @@ struct AdaptToMetricOptions {
   /// Every boundary facet and vertex kept as it is (MMG's -nosurf): treated as required during
   /// the run, not marked required in the output.
   bool freeze_boundary = false;
+  /// The metric is prepared already (prepare_adaptation_input: Hausdorff sizes, clip, gradation
+  /// done on the whole mesh): only its size is checked. The parts of a distributed run are so — on a
+  /// part, the frozen cuts would count as boundary and get Hausdorff sizes of their own.
+  bool metric_prepared = false;
+  /// Refine passes before the engine gives up (0: its own limit, 60 in 2D, 40 in 3D).
+  int max_passes = 0;
   std::string mesh_source = "input mesh";  ///< names the mesh in error messages
   Log log;
   /// Progress of a long run (the Python module's callback): called after every engine phase
@@ -84,6 +90,13 @@ AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric
 /// a tetrahedral mesh.
 AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric, const std::string& metric_source,
                                     const AdaptToMetricOptions& options);
+
+/// What adapt_to_metric<D> does to its input before the engine runs: checks the mesh (InputError
+/// naming options.mesh_source), validates the metric and the options, adds the curved boundary's
+/// Hausdorff sizes, clips the field to [hmin, hmax] and the aspect limit and grades it, in place;
+/// refuses a field asking for more than max_elements (or max_memory_mb), as adapt_to_metric does.
+void prepare_adaptation_input(const Mesh& mesh, int dim, std::vector<double>& metric, const std::string& metric_source,
+                              const AdaptToMetricOptions& options);
 
 /// The summary of a planar or tetrahedral mesh against vertex metrics, as `aniso stats` prints it.
 MeshSummary summarize_with_metric(const Mesh& mesh, const std::vector<double>& metric);

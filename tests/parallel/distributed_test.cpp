@@ -1,0 +1,148 @@
+// Adaptation by parts (issue 17): split and merge give the mesh back, the partition balances its
+// parts and moves its cuts away from the previous ones, and the driver's meshes are valid, keep
+// their boundary and are as conforming as the serial run's.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "adapt/adapt_to_metric.hpp"
+#include "analytic.hpp"
+#include "mesh/adjacency.hpp"
+#include "mesh/check.hpp"
+#include "mesh/generate.hpp"
+#include "metric/spd.hpp"
+#include "parallel/distributed.hpp"
+#include "parallel/partition.hpp"
+#include "parallel/parts.hpp"
+
+namespace aniso {
+namespace {
+
+/// The cells as sets of coordinates (vertex numbering aside), for comparing meshes.
+std::multiset<std::vector<double>> cell_set(const Mesh& m) {
+  std::multiset<std::vector<double>> s;
+  const int k = m.n_tetrahedra() > 0 ? 4 : 3;
+  const std::vector<Index>& cells = k == 4 ? m.tetrahedra : m.triangles;
+  for (size_t c = 0; c < cells.size() / k; ++c) {
+    std::vector<std::vector<double>> corners;
+    for (int i = 0; i < k; ++i) corners.emplace_back(m.point(cells[k * c + i]), m.point(cells[k * c + i]) + m.dim);
+    std::sort(corners.begin(), corners.end());
+    std::vector<double> flat;
+    for (auto& p : corners) flat.insert(flat.end(), p.begin(), p.end());
+    s.insert(flat);
+  }
+  return s;
+}
+
+std::vector<double> uniform_metric(const Mesh& m, double h) {
+  const int s = sym_size(m.dim);
+  std::vector<double> metric(static_cast<size_t>(m.n_vertices()) * s, 0.0);
+  for (Index v = 0; v < m.n_vertices(); ++v)
+    for (int i = 0; i < m.dim; ++i) metric[static_cast<size_t>(v) * s + Sym3::at(i, i)] = 1 / (h * h);
+  return metric;
+}
+
+TEST(Parts, SplitThenMergeGivesTheMeshBack) {
+  for (const Mesh& mesh : {square_grid(12, 12), cube_grid(4, 4, 4)}) {
+    const std::vector<double> metric = uniform_metric(mesh, 0.1);
+    const std::vector<int> part = partition_cells(mesh, cell_work(mesh, metric), 3);
+    std::vector<char> on_cut;
+    const std::vector<MeshPart> parts = split_mesh(mesh, metric, part, 3, on_cut);
+    ASSERT_EQ(parts.size(), 3u);
+    Index cells = 0;
+    for (const MeshPart& p : parts) {
+      cells += p.mesh.n_cells();
+      EXPECT_TRUE(check_mesh(p.mesh).ok()) << check_mesh(p.mesh).summary();  // cut facets listed
+    }
+    EXPECT_EQ(cells, mesh.n_cells());
+    EXPECT_GT(std::count(on_cut.begin(), on_cut.end(), 1), 0);
+    std::vector<char> was_cut;
+    const MeshPart merged = merge_parts(mesh, metric, on_cut, parts, &was_cut);
+    EXPECT_TRUE(check_mesh(merged.mesh).ok()) << check_mesh(merged.mesh).summary();
+    EXPECT_EQ(merged.mesh.n_vertices(), mesh.n_vertices());
+    EXPECT_EQ(cell_set(merged.mesh), cell_set(mesh));
+    // the facets: the mesh's own, not the cuts
+    EXPECT_EQ(merged.mesh.n_tetrahedra() > 0 ? merged.mesh.n_triangles() : merged.mesh.n_edges(),
+              mesh.n_tetrahedra() > 0 ? mesh.n_triangles() : mesh.n_edges());
+    EXPECT_EQ(std::count(was_cut.begin(), was_cut.end(), 1), std::count(on_cut.begin(), on_cut.end(), 1));
+  }
+}
+
+TEST(Partition, BalancedAndAwayFromTheCutsToAvoid) {
+  const Mesh mesh = square_grid(40, 40);
+  const std::vector<double> work(mesh.n_cells(), 1.0);
+  const std::vector<int> part = partition_cells(mesh, work, 4);
+  std::map<int, int> size;
+  for (int p : part) ++size[p];
+  ASSERT_EQ(size.size(), 4u);
+  for (auto& [p, n] : size) EXPECT_NEAR(n, mesh.n_cells() / 4.0, 0.05 * mesh.n_cells() / 4.0) << "part " << p;
+  // the vertices of this partition's cuts, avoided by the next one: none of its cut facets has
+  // both cells within one ring of them
+  std::vector<char> on_cut;
+  split_mesh(mesh, std::vector<double>(3 * mesh.n_vertices(), 1.0), part, 4, on_cut);
+  const std::vector<int> next = partition_cells(mesh, work, 4, &on_cut);
+  const CellAdjacency adj = build_adjacency(mesh.triangles, 3, mesh.n_vertices());
+  auto touches = [&](Index c) {
+    for (int i = 0; i < 3; ++i)
+      if (on_cut[mesh.triangles[3 * c + i]]) return true;
+    return false;
+  };
+  int shared = 0, cut = 0;
+  for (Index c = 0; c < mesh.n_cells(); ++c)
+    for (int i = 0; i < 3; ++i) {
+      const Index nb = adj.neighbor[3 * c + i];
+      if (nb == kNone || nb / 3 < c || next[c] == next[nb / 3]) continue;
+      ++cut;
+      if (touches(c) && touches(nb / 3)) ++shared;
+    }
+  EXPECT_GT(cut, 0);
+  EXPECT_LT(shared, cut / 10) << "the new cuts run along the old ones";
+}
+
+TEST(Distributed, PlanarByPartsAsConformingAsSerialAndTheBoundaryKept) {
+  // one pass from 20x20 of each field, serial and by parts (measured, in band: linear-2d serial
+  // 81.9%, 2 parts 81.5%; rotated-2d 99.99% serial, by 2 and 4 parts). By 3 or 4 parts a mesh
+  // this small (1.5k triangles) across linear-2d's thin layer falls short: 78.4% (bench/RESULTS.md)
+  const Mesh start = square_grid(20, 20);
+  AdaptToMetricOptions opt;
+  opt.hgrad = -1;
+  opt.log.verbosity = -1;
+  opt.check_each_phase = true;  // check_mesh after every phase of every part
+  const std::pair<testing::PlanarMetric, std::vector<int>> cases[] = {{testing::linear_2d_metric, {2}},
+                                                                       {testing::rotated_2d_metric, {2, 4}}};
+  for (const auto& [field, counts] : cases) {
+    const std::vector<double> metric = testing::sample_metric(start, field);
+    const AdaptToMetricResult serial = adapt_to_metric(start, metric, "field", opt);
+    const testing::AnalyticReport s = testing::analytic_report(serial.mesh, field);
+    for (int parts : counts) {
+      DistributedOptions d;
+      d.parts = parts;
+      const AdaptToMetricResult r = adapt_distributed(start, metric, "field", opt, d, adapt_parts_in_turn);
+      const MeshCheck c = check_mesh(r.mesh);
+      EXPECT_TRUE(c.ok()) << c.summary();
+      const testing::AnalyticReport a = testing::analytic_report(r.mesh, field);
+      EXPECT_GE(a.in_band, s.in_band - 0.005) << parts << " parts";
+      EXPECT_NEAR(a.area, 1.0, 1e-12);
+      EXPECT_EQ(a.inverted, 0);
+      for (Index e = 0; e < r.mesh.n_edges(); ++e) EXPECT_GE(r.mesh.edge_ref[e], 1) << "a boundary edge lost its ref";
+    }
+  }
+}
+
+TEST(Distributed, OnePartIsTheSerialRun) {
+  const Mesh start = cube_grid(4, 4, 4);
+  AdaptToMetricOptions opt;
+  opt.log.verbosity = -1;
+  const std::vector<double> metric = uniform_metric(start, 0.15);
+  DistributedOptions d;
+  d.parts = 1;
+  const AdaptToMetricResult a = adapt_distributed(start, metric, "m", opt, d, adapt_parts_in_turn);
+  const AdaptToMetricResult b = adapt_to_metric(start, metric, "m", opt);
+  EXPECT_EQ(a.mesh.xyz, b.mesh.xyz);
+  EXPECT_EQ(a.mesh.tetrahedra, b.mesh.tetrahedra);
+}
+
+}  // namespace
+}  // namespace aniso
