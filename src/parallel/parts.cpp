@@ -86,6 +86,14 @@ struct Indexed {
   }
 };
 
+/// The ridge edges of `m` whose ends are both in `out` (`local`: their indices there, or kNone).
+void copy_ridges(const Mesh& m, const std::vector<Index>& local, Mesh& out) {
+  for (Index e = 0; e < m.n_edges(); ++e) {
+    const Index a = m.edges[2 * e], b = m.edges[2 * e + 1];
+    if (local[a] != kNone && local[b] != kNone) out.add_edge(local[a], local[b], m.edge_ref[e], m.edge_tags[e]);
+  }
+}
+
 /// One part as a mesh of its own: its cells, their vertices, the mesh's facets and ridges among
 /// them, and the cut facets (to a cell of another part) required, their vertices fixed.
 template <int D>
@@ -145,11 +153,7 @@ MeshPart extract(const Indexed<D>& in, const std::vector<double>& metric, const 
       }
     }
   }
-  if constexpr (D == 3)
-    for (Index e = 0; e < m.n_edges(); ++e) {
-      const Index a = m.edges[2 * e], b = m.edges[2 * e + 1];
-      if (local[a] != kNone && local[b] != kNone) out.mesh.add_edge(local[a], local[b], m.edge_ref[e], m.edge_tags[e]);
-    }
+  if constexpr (D == 3) copy_ridges(m, local, out.mesh);
   return out;
 }
 
@@ -335,11 +339,7 @@ MeshPart extract_zone(const MeshPart& whole, const std::vector<char>& in_zone, s
       for (Index v : key.v) border[v] = 1, out.mesh.vertex_tags[local[v]] |= kTagRequired;
     }
   }
-  if constexpr (D == 3)
-    for (Index e = 0; e < m.n_edges(); ++e) {
-      const Index a = m.edges[2 * e], b = m.edges[2 * e + 1];
-      if (local[a] != kNone && local[b] != kNone) out.mesh.add_edge(local[a], local[b], m.edge_ref[e], m.edge_tags[e]);
-    }
+  if constexpr (D == 3) copy_ridges(m, local, out.mesh);
   return out;
 }
 
