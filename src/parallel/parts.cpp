@@ -86,6 +86,17 @@ struct Indexed {
   }
 };
 
+/// The cells of `from` added to `out`, their vertices renumbered by `to`, refs and tags kept.
+template <int D>
+void append_cells(const Mesh& from, const std::vector<Index>& to, Mesh& out) {
+  const std::vector<Index>& cells = cells_of<D>(from);
+  for (size_t c = 0; c < cells.size() / (D + 1); ++c) {
+    const Index* v = &cells[(D + 1) * c];
+    if constexpr (D == 2) out.add_triangle(to[v[0]], to[v[1]], to[v[2]], from.triangle_ref[c], from.triangle_tags[c]);
+    else out.add_tetrahedron(to[v[0]], to[v[1]], to[v[2]], to[v[3]], from.tetrahedron_ref[c], from.tetrahedron_tags[c]);
+  }
+}
+
 /// The ridge edges of `m` whose ends are both in `out` (`local`: their indices there, or kNone).
 void copy_ridges(const Mesh& m, const std::vector<Index>& local, Mesh& out) {
   for (Index e = 0; e < m.n_edges(); ++e) {
@@ -198,12 +209,7 @@ MeshPart merge(const Indexed<D>& in, const std::vector<double>& in_metric, const
                           &part.metric[kN * static_cast<size_t>(v)] + kN);
       }
     }
-    const std::vector<Index>& cells = cells_of<D>(pm);
-    for (size_t c = 0; c < cells.size() / (D + 1); ++c) {
-      const Index* v = &cells[(D + 1) * c];
-      if constexpr (D == 2) out.mesh.add_triangle(to[v[0]], to[v[1]], to[v[2]], pm.triangle_ref[c], pm.triangle_tags[c]);
-      else out.mesh.add_tetrahedron(to[v[0]], to[v[1]], to[v[2]], to[v[3]], pm.tetrahedron_ref[c], pm.tetrahedron_tags[c]);
-    }
+    append_cells<D>(pm, to, out.mesh);
     const std::vector<Index>& pf = D == 2 ? pm.edges : pm.triangles;
     const std::vector<int>& pf_ref = D == 2 ? pm.edge_ref : pm.triangle_ref;
     const std::vector<std::uint8_t>& pf_tags = D == 2 ? pm.edge_tags : pm.triangle_tags;
@@ -405,12 +411,7 @@ MeshPart replace_zone(const MeshPart& whole, const std::vector<char>& in_zone, c
       out.metric.insert(out.metric.end(), &zone.metric[kN * static_cast<size_t>(v)], &zone.metric[kN * static_cast<size_t>(v)] + kN);
     }
   }
-  const std::vector<Index>& zc = cells_of<D>(z);
-  for (size_t c = 0; c < zc.size() / (D + 1); ++c) {
-    const Index* v = &zc[(D + 1) * c];
-    if constexpr (D == 2) out.mesh.add_triangle(to[v[0]], to[v[1]], to[v[2]], z.triangle_ref[c], z.triangle_tags[c]);
-    else out.mesh.add_tetrahedron(to[v[0]], to[v[1]], to[v[2]], to[v[3]], z.tetrahedron_ref[c], z.tetrahedron_tags[c]);
-  }
+  append_cells<D>(z, to, out.mesh);
   const std::vector<Index>& zf = D == 2 ? z.edges : z.triangles;
   const std::vector<int>& zf_ref = D == 2 ? z.edge_ref : z.triangle_ref;
   const std::vector<std::uint8_t>& zf_tags = D == 2 ? z.edge_tags : z.triangle_tags;
