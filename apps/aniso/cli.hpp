@@ -9,6 +9,11 @@
 #include "core/log.hpp"
 #include "mesh/mesh.hpp"
 
+namespace aniso {
+struct AdaptToMetricOptions;  // adapt/adapt_to_metric.hpp
+struct SurfaceAdaptOptions;   // adapt/adapt_surface.hpp
+}  // namespace aniso
+
 namespace aniso::cli {
 
 /// Exit codes, documented in the README.
@@ -75,6 +80,12 @@ Mesh unflatten(const FlatMesh& f, const Mesh& planar);
 std::vector<double> planar_block(const std::vector<double>& m6);
 /// 2D tensors → 3D ones with the larger in-plane entry along z (a size no edge uses).
 std::vector<double> with_normal_size(const std::vector<double>& m3);
+
+/// The options of a surface's adaptation from adapt's (`aniso adapt SURF.mesh`, Python's adapt
+/// on a surface): the Hausdorff bound absolute when given (else hausd_rel times the bounding-box
+/// diagonal), the gradation only when given (else the surface's own default).
+SurfaceAdaptOptions surface_adapt_options(const AdaptToMetricOptions& opt, const std::string& surface, bool hausd_given,
+                                          double hausd_rel, bool hgrad_given, bool iso);
 
 /// `out.mesh` → `out.sol` (and `.meshb` → `.solb`, `.msh` → "": the metric goes inside).
 std::string sibling_sol_path(const std::string& mesh_path);

@@ -96,21 +96,8 @@ int run_adapt_parametric(AdaptArgs& a) {
 /// aniso adapt SURFACE.mesh --surface F: a surface mesh to its curvature metric (adapt_surface.hpp).
 int run_adapt_surface(AdaptArgs& a, const Mesh& in) {
   Stopwatch total;
-  SurfaceAdaptOptions so;
-  so.surface = a.surface;
-  so.hausd = a.hausd_given ? a.opt.hausd : 0;
-  so.hausd_rel = a.hausd_rel;
-  so.hmin = a.opt.hmin;
-  so.hmax = a.opt.hmax;
-  so.iso = a.h.iso;  // --iso: with --function the Hessian's, on a surface the curvature's
-  so.angle_deg = a.opt.angle_deg;
-  so.split_length = a.opt.split_length;
-  so.max_aspect = a.opt.max_aspect;
-  if (a.hgrad_given) so.hgrad = a.opt.hgrad;
-  so.detect_angles = !a.no_angle;
-  so.check_each_phase = a.check;
-  so.mesh_source = a.input;
-  so.log = a.opt.log;
+  // --iso: with --function the Hessian's, on a surface the curvature's
+  SurfaceAdaptOptions so = surface_adapt_options(a.opt, a.surface, a.hausd_given, a.hausd_rel, a.hgrad_given, a.h.iso);
   if (a.hsiz > 0 || a.optim || !a.svg.empty())
     throw InputError(a.input, 0, "a surface mesh is adapted to its curvature metric (and --metric): --hsiz, --optim and --svg are not for surfaces");
   if (!a.metric.empty()) {

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "adapt/adapt_surface.hpp"
+#include "adapt/adapt_to_metric.hpp"
 #include "cli.hpp"
 #include "core/error.hpp"
 #include "io/mesh_io.hpp"
@@ -71,6 +73,26 @@ std::vector<double> load_metric(const Mesh& mesh, const std::string& mesh_path, 
     }
   }
   throw InputError(path, 0, "holds no scalar size or tensor metric field");
+}
+
+SurfaceAdaptOptions surface_adapt_options(const AdaptToMetricOptions& opt, const std::string& surface, bool hausd_given,
+                                          double hausd_rel, bool hgrad_given, bool iso) {
+  SurfaceAdaptOptions so;
+  so.surface = surface;
+  so.hausd = hausd_given ? opt.hausd : 0;
+  so.hausd_rel = hausd_rel;
+  so.hmin = opt.hmin;
+  so.hmax = opt.hmax;
+  so.iso = iso;
+  so.angle_deg = opt.angle_deg;
+  so.split_length = opt.split_length;
+  so.max_aspect = opt.max_aspect;
+  if (hgrad_given) so.hgrad = opt.hgrad;
+  so.detect_angles = opt.detect_angles;
+  so.check_each_phase = opt.check_each_phase;
+  so.mesh_source = opt.mesh_source;
+  so.log = opt.log;
+  return so;
 }
 
 std::string sibling_sol_path(const std::string& mesh_path) {

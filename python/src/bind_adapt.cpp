@@ -84,23 +84,9 @@ std::function<void(const char*, Index, Index)> phase_hook(const pyb::object& pro
   };
 }
 
-pyb::tuple adapt_surface_mesh(const Mesh& in, pyb::handle metric, AdaptKeywords& k, CapturedLog& cap) {
+pyb::tuple adapt_surface_mesh(const Mesh& in, pyb::handle metric, const AdaptKeywords& k) {
   Stopwatch total;
-  SurfaceAdaptOptions so;
-  so.surface = k.surface;
-  so.hausd = k.hausd_given ? k.opt.hausd : 0;
-  so.hausd_rel = k.hausd_rel;
-  so.hmin = k.opt.hmin;
-  so.hmax = k.opt.hmax;
-  so.iso = k.iso;
-  so.angle_deg = k.opt.angle_deg;
-  so.split_length = k.opt.split_length;
-  so.max_aspect = k.opt.max_aspect;
-  if (k.hgrad_given) so.hgrad = k.opt.hgrad;
-  so.detect_angles = k.opt.detect_angles;
-  so.check_each_phase = k.opt.check_each_phase;
-  so.mesh_source = "mesh";
-  so.log = cap.log;
+  SurfaceAdaptOptions so = cli::surface_adapt_options(k.opt, k.surface, k.hausd_given, k.hausd_rel, k.hgrad_given, k.iso);
   if (!metric.is_none()) so.metric = metric_rows(metric, "metric", in, 3);
   SurfaceAdaptResult r;
   {
@@ -129,7 +115,7 @@ pyb::tuple adapt(const Mesh& loaded, pyb::handle metric, const pyb::kwargs& kw) 
   // another triangle mesh in 3D is a surface
   const cli::FlatMesh flat = cli::flatten_if_planar(loaded);
   if (loaded.dim == 3 && loaded.n_tetrahedra() == 0 && loaded.n_triangles() > 0 && !flat.flat) {
-    pyb::tuple out = adapt_surface_mesh(loaded, metric, k, cap);
+    pyb::tuple out = adapt_surface_mesh(loaded, metric, k);
     cap.emit();
     return out;
   }

@@ -13,6 +13,7 @@
 #include "mesh/adjacency.hpp"
 #include "mesh/adjacency_3d.hpp"
 #include "mesh/measure.hpp"
+#include "metric/spd.hpp"
 
 namespace aniso {
 
@@ -105,25 +106,39 @@ void copy_ridges(const Mesh& m, const std::vector<Index>& local, Mesh& out) {
   }
 }
 
+/// A mesh made of some vertices of `from` (each taken once, with its metric) and cells on them.
+struct PartBuilder {
+  PartBuilder(const Mesh& m, const std::vector<double>& m_metric)
+      : from(m), metric(m_metric), local(static_cast<size_t>(m.n_vertices()), kNone) {
+    out.mesh.dim = m.dim;
+    out.mesh.ref_names = m.ref_names;
+  }
+  /// The index in `out` of vertex v of `from`, added at the first call.
+  Index vertex(Index v) {
+    if (local[v] == kNone) {
+      const size_t n = static_cast<size_t>(sym_size(from.dim));
+      local[v] = out.mesh.add_vertex(from.point(v), from.vertex_ref[v], from.vertex_tags[v]);
+      out.metric.insert(out.metric.end(), &metric[n * static_cast<size_t>(v)], &metric[n * static_cast<size_t>(v)] + n);
+    }
+    return local[v];
+  }
+  const Mesh& from;
+  const std::vector<double>& metric;
+  MeshPart out;
+  std::vector<Index> local;  ///< vertex of `from` -> vertex of `out`, or kNone
+};
+
 /// One part as a mesh of its own: its cells, their vertices, the mesh's facets and ridges among
 /// them, and the cut facets (to a cell of another part) required, their vertices fixed.
 template <int D>
 MeshPart extract(const Indexed<D>& in, const std::vector<double>& metric, const std::vector<int>& part, int p,
              std::vector<char>& on_cut) {
   const Mesh& m = in.mesh;
-  constexpr int kN = D * (D + 1) / 2;
   const std::vector<Index>& cells = cells_of<D>(m);
-  MeshPart out;
-  out.mesh.dim = D;
-  out.mesh.ref_names = m.ref_names;
-  std::vector<Index> local(m.n_vertices(), kNone);
-  auto vertex = [&](Index v) {
-    if (local[v] == kNone) {
-      local[v] = out.mesh.add_vertex(m.point(v), m.vertex_ref[v], m.vertex_tags[v]);
-      out.metric.insert(out.metric.end(), &metric[kN * static_cast<size_t>(v)], &metric[kN * static_cast<size_t>(v)] + kN);
-    }
-    return local[v];
-  };
+  PartBuilder build(m, metric);
+  MeshPart& out = build.out;
+  std::vector<Index>& local = build.local;
+  auto vertex = [&](Index v) { return build.vertex(v); };
   std::vector<char> facet_taken(in.facet.size(), 0);
   const std::vector<Index>& facets = D == 2 ? m.edges : m.triangles;
   const std::vector<int>& facet_ref = D == 2 ? m.edge_ref : m.triangle_ref;
@@ -165,7 +180,7 @@ MeshPart extract(const Indexed<D>& in, const std::vector<double>& metric, const 
     }
   }
   if constexpr (D == 3) copy_ridges(m, local, out.mesh);
-  return out;
+  return std::move(build.out);
 }
 
 /// The parts (adapted or not) as one mesh: the cut vertices matched by their coordinates and
@@ -265,7 +280,6 @@ MeshPart merge(const Indexed<D>& in, const std::vector<double>& in_metric, const
 template <int D>
 MeshPart extract_zone(const MeshPart& whole, const std::vector<char>& in_zone, std::vector<char>& border,
                   std::unordered_map<Key<D>, Index, KeyHash<D>>& zone_facets) {
-  constexpr int kN = D * (D + 1) / 2;
   const Mesh& m = whole.mesh;
   const std::vector<Index>& cells = cells_of<D>(m);
   const size_t n_cells = cells.size() / (D + 1);
@@ -306,17 +320,10 @@ MeshPart extract_zone(const MeshPart& whole, const std::vector<char>& in_zone, s
       if (it != seen.end()) it->second.shared = true;
     }
   }
-  MeshPart out;
-  out.mesh.dim = D;
-  out.mesh.ref_names = m.ref_names;
-  std::vector<Index> local(m.n_vertices(), kNone);
-  auto vertex = [&](Index v) {
-    if (local[v] == kNone) {
-      local[v] = out.mesh.add_vertex(m.point(v), m.vertex_ref[v], m.vertex_tags[v]);
-      out.metric.insert(out.metric.end(), &whole.metric[kN * static_cast<size_t>(v)], &whole.metric[kN * static_cast<size_t>(v)] + kN);
-    }
-    return local[v];
-  };
+  PartBuilder build(m, whole.metric);
+  MeshPart& out = build.out;
+  std::vector<Index>& local = build.local;
+  auto vertex = [&](Index v) { return build.vertex(v); };
   for (size_t c = 0; c < n_cells; ++c) {
     if (!in_zone[c]) continue;
     const Index* cv = &cells[(D + 1) * c];
@@ -346,7 +353,7 @@ MeshPart extract_zone(const MeshPart& whole, const std::vector<char>& in_zone, s
     }
   }
   if constexpr (D == 3) copy_ridges(m, local, out.mesh);
-  return out;
+  return std::move(build.out);
 }
 
 /// `whole` with its zone cells replaced by `zone` (their adapted mesh): the border vertices
