@@ -291,8 +291,11 @@ class Engine {
     for (Index c : cells) q = std::min(q, quality(c));
     return q;
   }
-  /// The smoothing target of the vertex gather_move gathered, at pv.
+  /// The smoothing target of the vertex gather_move gathered, at pv (kLength: from the lengths
+  /// of its edges now, in lengths_).
   bool smoothing_target(SmoothGoal goal, const Point& pv, Position& target) const;
+  /// lengths_[j] = the model length from pv to points_[j]; the sum of their length_deviation.
+  double measure_edges(const Point& pv);
   /// Where v goes when moved by d: the boundary policy's point (inside: v + d, or on a surface).
   bool place(Index v, const Ball& ball, const Position& d, Position& x) const {
     return on_boundary(v) ? rules_.place(v, ball, d, x) : rules_.place_interior(v, d, x);
@@ -318,6 +321,10 @@ class Engine {
   // scratch of the operators (no allocation in the hot loop once warm)
   std::vector<Index> verts_;
   std::vector<Point> points_;
+  /// per points_: the length of its edge to the moved vertex where it is now (measure_edges).
+  /// A length in space costs an exponential where the end metrics turn (the middle metric): on
+  /// polar-1 the lengths were a third of a run, and each was measured two or three times.
+  std::vector<double> lengths_;
   std::vector<int> vpos_;  ///< a neighbour's position in verts_ (set by collect_neighbours)
   /// A cell of the gathered ball: its vertices' positions in points_, and the local index of
   /// the centre (whose pos is a placeholder 0). The centre is put in by index, not picked by a

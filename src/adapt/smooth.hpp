@@ -63,15 +63,26 @@ double Engine<D, Model>::ball_quality_at(const Point& p, double stop_below) cons
 }
 
 template <int D, class Model>
+double Engine<D, Model>::measure_edges(const Point& pv) {
+  lengths_.resize(points_.size());
+  double energy = 0;
+  for (size_t j = 0; j < points_.size(); ++j) {
+    lengths_[j] = model_.length(pv, points_[j]);
+    energy += length_deviation(lengths_[j]);
+  }
+  return energy;
+}
+
+template <int D, class Model>
 bool Engine<D, Model>::smoothing_target(SmoothGoal goal, const Point& pv, Position& target) const {
   Position sum{};
   int count = 0;
   if (goal == SmoothGoal::kLength) {
     // each neighbour proposes the point at unit model distance from it on its ray to v
-    for (const Point& p : points_) {
-      const double l = model_.length(p, pv);
+    for (size_t j = 0; j < points_.size(); ++j) {
+      const double l = lengths_[j];
       if (!(l > 0)) continue;
-      sum = sum + (p.x + (1.0 / l) * (pv.x - p.x));
+      sum = sum + (points_[j].x + (1.0 / l) * (pv.x - points_[j].x));
       ++count;
     }
   } else {
@@ -140,13 +151,9 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_smooth(Index v, S
   const Ball& ball = cav.ball;
   const Point pv = point(v);
   // the length energy, and whether every edge is near unit length
-  double old_energy = 0;
+  const double old_energy = measure_edges(pv);
   bool in_band = true;
-  for (const Point& p : points_) {
-    const double l = model_.length(pv, p);
-    old_energy += length_deviation(l);
-    in_band &= (l * opt_.smooth_skip_band >= 1.0) & (l <= opt_.smooth_skip_band);  // no branches
-  }
+  for (const double l : lengths_) in_band &= (l * opt_.smooth_skip_band >= 1.0) & (l <= opt_.smooth_skip_band);  // no branches
   // a good ball with every edge near unit length has little to gain from a move for lengths
   if (goal == SmoothGoal::kLength && in_band && old_min >= opt_.smooth_skip_quality) return cav.conclude(OpResult::kRejectedLength);
 
@@ -181,7 +188,7 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_smooth(Index v, S
       for (size_t j = 0; j < points_.size() && keep; ++j) {
         const double l_new = model_.length(px, points_[j]);
         if (l_new > opt_.split_length || l_new < opt_.collapse_length)
-          keep = length_deviation(l_new) <= length_deviation(model_.length(pv, points_[j]));
+          keep = length_deviation(l_new) <= length_deviation(lengths_[j]);
       }
     } else {
       double new_energy = 0;
@@ -213,6 +220,12 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_optimize(Index v,
   // worst quality kept above the relaxed floor (or where it was, when below)
   const bool lengths = goal == SmoothGoal::kLength;
   const double q_keep = std::min(q0, opt_.smooth_quality_floor);
+  // the lengths from p0, which the quality goal compares with: measured when first asked
+  lengths_.assign(points_.size(), -1.0);
+  auto length_now = [&](size_t j) {
+    if (lengths_[j] < 0) lengths_[j] = model_.length(p0, points_[j]);
+    return lengths_[j];
+  };
   const double f0 = lengths ? -energy(p0) : q0;
 
   // the search directions, each one unit of model length long at v
@@ -244,7 +257,7 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_optimize(Index v,
     for (size_t j = 0; j < points_.size(); ++j) {
       const double l_new = model_.length(px, points_[j]);
       if ((l_new > band_hi || l_new < band_lo) &&
-          length_deviation(l_new) > length_deviation(model_.length(p0, points_[j])))
+          length_deviation(l_new) > length_deviation(length_now(j)))
         return kNo;
     }
     return qmin;
