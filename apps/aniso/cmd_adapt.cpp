@@ -408,7 +408,9 @@ Command add_adapt(CLI::App& root) {
   app->add_option("--domain", args->domain, "--parametric: the parameter rectangle u0 u1 v0 v1")->expected(4);
   app->add_option("--parts", args->distributed.parts,
                   "adapt by K parts with frozen cuts, repartitioned every round (what mpirun -np K does, here in one process)");
-  app->add_option("--rounds", args->distributed.rounds, "--parts: rounds of (partition, adapt the parts, merge), default 3");
+  app->add_option("--rounds", args->distributed.rounds, "--parts: rounds of (partition, adapt the parts, merge), default 3 in 2D, 2 in 3D");
+  app->add_option("--part-cells", args->distributed.min_part_cells,
+                  "--parts: at least this many expected elements per part, fewer parts otherwise (default 10000; 0: always K)");
   app->add_flag("--rank-files", args->rank_files, "under mpirun: each rank also writes its last part to OUT.<rank>.mesh");
   app->add_option("--coarse", args->distributed.coarse, "--parts: first adapt the whole to sizes this many times larger (default 2; 1: no)");
   app->add_flag("--defaults", args->defaults, "print the parameters' defaults and exit (MMG's -val)");

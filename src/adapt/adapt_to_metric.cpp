@@ -305,6 +305,7 @@ AdaptToMetricResult adapt_to_metric(const Mesh& mesh, std::vector<double> metric
   // a start much finer than the field keeps its own count as room (its collapses come first)
   ao.max_cells = std::max({kRunawayFactor * expected, 2.0 * work.n_cells(), 1000.0});
   if (opt.max_passes > 0) ao.max_passes = opt.max_passes;
+  if (!opt.polish) ao.polish_passes = ao.finish_passes = 0;
   ao.insert = opt.insert;
   ao.swap = opt.swap;
   ao.move = opt.move;

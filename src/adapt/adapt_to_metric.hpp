@@ -53,6 +53,9 @@ struct AdaptToMetricOptions {
   bool metric_prepared = false;
   /// Refine passes before the engine gives up (0: its own limit, 60 in 2D, 40 in 3D).
   int max_passes = 0;
+  /// The polish after the refine passes (swaps, smoothing for quality, slivers, the worst
+  /// elements): off for a mesh that is only a step to another (a distributed run's coarse stage).
+  bool polish = true;
   std::string mesh_source = "input mesh";  ///< names the mesh in error messages
   Log log;
   /// Progress of a long run (the Python module's callback): called after every engine phase

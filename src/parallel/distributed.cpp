@@ -43,9 +43,19 @@ AdaptToMetricResult adapt_distributed(const Mesh& mesh, std::vector<double> metr
                                       const AdaptToMetricOptions& options, const DistributedOptions& distributed,
                                       const PartAdapter& adapt_parts) {
   if (distributed.parts < 1) throw InputError("parts", 0, "at least one part");
-  if (distributed.rounds < 1) throw InputError("rounds", 0, "at least one round");
+  if (distributed.rounds < 0) throw InputError("rounds", 0, "at least one round (0: the default)");
   if (distributed.parts == 1) return adapt_to_metric(mesh, std::move(metric), metric_source, options);
   const int dim = mesh.n_tetrahedra() > 0 ? 3 : 2;
+  // Fewer parts for a small mesh (the others stay empty), none below two: see min_part_cells.
+  // The field as given decides (a bad metric is refused below, by the serial rules).
+  const int n_parts = [&] {
+    if (!(distributed.min_part_cells > 0) || mesh.n_vertices() == 0 || metric.size() != static_cast<size_t>(sym_size(dim)) * static_cast<size_t>(mesh.n_vertices()))
+      return distributed.parts;
+    const double expected = expected_element_count(dim, metric_complexity(mesh, metric));
+    if (!std::isfinite(expected)) return distributed.parts;
+    return static_cast<int>(std::clamp(std::ceil(expected / distributed.min_part_cells), 1.0, double(distributed.parts)));
+  }();
+  if (n_parts == 1) return adapt_to_metric(mesh, std::move(metric), metric_source, options);
   AdaptToMetricResult res;
   Stopwatch sw;
   prepare_adaptation_input(mesh, dim, metric, metric_source, options);
@@ -66,7 +76,12 @@ AdaptToMetricResult adapt_distributed(const Mesh& mesh, std::vector<double> metr
     const double scale = distributed.coarse * distributed.coarse;
     std::vector<double> coarser = current.metric;
     for (double& x : coarser) x /= scale;
-    AdaptToMetricResult r = adapt_to_metric(mesh, std::move(coarser), metric_source, parts_opt);
+    // No polish: every cell of the stage is adapted again by the rounds, and its polish was a
+    // quarter of it (linear layer of 470k tetrahedra by 2 parts: the stage 4.0 s against 5.6,
+    // the result 91.34% in band against 91.43%, the serial run's 90.31%).
+    AdaptToMetricOptions stage_opt = parts_opt;
+    stage_opt.polish = false;
+    AdaptToMetricResult r = adapt_to_metric(mesh, std::move(coarser), metric_source, stage_opt);
     current.mesh = std::move(r.mesh);
     current.metric = std::move(r.metric);
     for (double& x : current.metric) x *= scale;
@@ -74,9 +89,10 @@ AdaptToMetricResult adapt_distributed(const Mesh& mesh, std::vector<double> metr
   }
   std::vector<char> previous_cuts;
   res.engine.converged = true;
-  for (int round = 0; round < distributed.rounds; ++round) {
+  const int rounds = distributed.rounds > 0 ? distributed.rounds : dim == 2 ? 3 : 2;
+  for (int round = 0; round < rounds; ++round) {
     sw.restart();
-    const std::vector<int> part = partition_cells(current.mesh, cell_work(current.mesh, current.metric), distributed.parts,
+    const std::vector<int> part = partition_cells(current.mesh, cell_work(current.mesh, current.metric), n_parts,
                                                   round > 0 ? &previous_cuts : nullptr);
     std::vector<char> on_cut;
     std::vector<MeshPart> parts = split_mesh(current.mesh, current.metric, part, distributed.parts, on_cut);
@@ -89,7 +105,7 @@ AdaptToMetricResult adapt_distributed(const Mesh& mesh, std::vector<double> metr
     res.times.add("merge", sw.seconds());
     char line[160];
     std::snprintf(line, sizeof line, "round %d: %lld cells in %d parts", round + 1,
-                  static_cast<long long>(current.mesh.n_cells()), distributed.parts);
+                  static_cast<long long>(current.mesh.n_cells()), n_parts);
     options.log.info(2, line);
     if (options.on_phase) options.on_phase("round", current.mesh.n_cells(), current.mesh.n_vertices());
   }

@@ -25,9 +25,13 @@ namespace aniso {
 
 struct DistributedOptions {
   int parts = 1;  ///< 1: the serial adapt_to_metric
-  /// Rounds of (partition, adapt the parts, merge). Two leave the last cuts in cells the first
-  /// round adapted; the third adapts where the first two rounds' cuts crossed.
-  int rounds = 3;
+  /// Rounds of (partition, adapt the parts, merge); 0: 3 in the plane, 2 in space. Two leave the
+  /// last cuts in cells the first round adapted (the zone below adapts them again); a third
+  /// adapts where the first two rounds' cuts crossed: on tetrahedra the same figures (the UGAWG
+  /// cubes by 2 and 4 parts: linear-3d 82.38-82.39% in band, polar-1 82.29-82.58%) for a fifth
+  /// more time, on small planar meshes 0.3-0.7 points more in band (linear-2d from 20x20 and
+  /// 40x40 by 2 parts: 81.5 / 93.3% against 81.2 / 92.7%), cheaply.
+  int rounds = 0;
   /// Before the first partition, the whole mesh adapted in this process to the field with every
   /// size this many times larger (1/coarse^D of the work; 1: none), so that the first cuts are
   /// frozen at about the field's sizes, not the start's: from the start's cuts (tens of times the
@@ -38,6 +42,12 @@ struct DistributedOptions {
   /// After the rounds, the cells within this many rings of the last round's cuts adapted once
   /// more in this process with their border frozen, so that the last cuts leave no trace (0: no).
   int zone_rings = 2;
+  /// A part is expected to make at least this many elements: a smaller mesh gets fewer parts
+  /// (the ranks beyond them idle), one part being the serial run. Frozen cuts cost a small mesh
+  /// more than parts gain it: linear-2d from 40x40 to 1.2k triangles lost 2.3 points in band by 2
+  /// parts, 5.1 by 4, and 1.8 / 2.6 at 5k triangles; at 20k the parts were as good as serial
+  /// (95.6 / 95.7% by 2 / 4 parts against 94.9%), as the UGAWG cubes' 45k-77k tetrahedra by 4 are.
+  double min_part_cells = 1e4;
 };
 
 /// Adapts every part in place (mesh and metric replaced by the adapted ones), adding its

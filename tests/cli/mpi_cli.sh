@@ -51,7 +51,7 @@ done
 # more ranks than cells: the empty parts end too (no rank waits)
 "$ANISO" generate cube 1 -o "$W/one.mesh" >/dev/null
 # (six cells cut eight ways are all cut: the run ends with its targets unmet, exit 1, its mesh valid)
-timeout 120 "${MPIRUN[@]}" -np 8 "$ANISO" adapt "$W/one.mesh" --hmax 2 -o "$W/one.o.mesh" -v 0 --coarse 1 >"$W/out" 2>"$W/err"
+timeout 120 "${MPIRUN[@]}" -np 8 "$ANISO" adapt "$W/one.mesh" --hmax 2 -o "$W/one.o.mesh" -v 0 --coarse 1 --part-cells 0 >"$W/out" 2>"$W/err"
 rc=$?
 [ $rc -le 1 ] && pass "np 8 on 6 tetrahedra ends (exit $rc)" || fail "np 8 on 6 tetrahedra: exit $rc: $(head -c 300 "$W/err")"
 valid "$W/one.o.mesh" && pass "np 8: valid" || fail "np 8: invalid mesh"

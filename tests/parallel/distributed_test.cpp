@@ -119,6 +119,7 @@ TEST(Distributed, PlanarByPartsAsConformingAsSerialAndTheBoundaryKept) {
     for (int parts : counts) {
       DistributedOptions d;
       d.parts = parts;
+      d.min_part_cells = 0;  // the parts scheme itself, not the serial run a mesh this small gets
       const AdaptToMetricResult r = adapt_distributed(start, metric, "field", opt, d, adapt_parts_in_turn);
       const MeshCheck c = check_mesh(r.mesh);
       EXPECT_TRUE(c.ok()) << c.summary();
@@ -142,6 +143,36 @@ TEST(Distributed, OnePartIsTheSerialRun) {
   const AdaptToMetricResult b = adapt_to_metric(start, metric, "m", opt);
   EXPECT_EQ(a.mesh.xyz, b.mesh.xyz);
   EXPECT_EQ(a.mesh.tetrahedra, b.mesh.tetrahedra);
+}
+
+TEST(Distributed, ASmallMeshIsTheSerialRunAndALargerOneGetsFewerParts) {
+  // linear-2d from 20x20: about 1.5k triangles expected, under min_part_cells: one part, the
+  // serial run bit for bit, whatever the count asked
+  const Mesh start = square_grid(20, 20);
+  AdaptToMetricOptions opt;
+  opt.hgrad = -1;
+  opt.log.verbosity = -1;
+  const std::vector<double> metric = testing::sample_metric(start, testing::linear_2d_metric);
+  DistributedOptions d;
+  d.parts = 4;
+  const AdaptToMetricResult a = adapt_distributed(start, metric, "m", opt, d, adapt_parts_in_turn);
+  const AdaptToMetricResult b = adapt_to_metric(start, metric, "m", opt);
+  EXPECT_EQ(a.mesh.xyz, b.mesh.xyz);
+  EXPECT_EQ(a.mesh.triangles, b.mesh.triangles);
+  // with a smaller bound, two parts of the four asked (the others empty): not the serial mesh,
+  // and one whose cuts were frozen (two rounds' cuts are logged, not returned: the count is seen
+  // through the parts the adapter is given)
+  d.min_part_cells = 0.6 * b.expected_elements;
+  int non_empty = -1;
+  auto count_parts = [&](std::vector<MeshPart>& parts, const AdaptToMetricOptions& o, AdaptResult& counts) {
+    EXPECT_EQ(parts.size(), 4u);
+    non_empty = 0;
+    for (const MeshPart& p : parts) non_empty += p.mesh.n_cells() > 0;
+    adapt_parts_in_turn(parts, o, counts);
+  };
+  const AdaptToMetricResult c = adapt_distributed(start, metric, "m", opt, d, count_parts);
+  EXPECT_EQ(non_empty, 2);
+  EXPECT_TRUE(check_mesh(c.mesh).ok());
 }
 
 }  // namespace
