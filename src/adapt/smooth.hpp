@@ -191,9 +191,13 @@ typename Engine<D, Model>::CavityT& Engine<D, Model>::evaluate_smooth(Index v, S
           keep = length_deviation(l_new) <= length_deviation(lengths_[j]);
       }
     } else {
-      double new_energy = 0;
-      for (const Point& p : points_) new_energy += length_deviation(model_.length(px, p));
-      keep = new_min >= old_min || (new_energy < old_energy && new_min >= opt_.smooth_quality_floor);
+      // the lengths are measured only when the worst quality alone does not decide
+      keep = new_min >= old_min;
+      if (!keep && new_min >= opt_.smooth_quality_floor) {
+        double new_energy = 0;
+        for (const Point& p : points_) new_energy += length_deviation(model_.length(px, p));
+        keep = new_energy < old_energy;
+      }
     }
     if (!keep) continue;
     cav.point = px;
