@@ -132,17 +132,24 @@ TEST(Distributed, PlanarByPartsAsConformingAsSerialAndTheBoundaryKept) {
   }
 }
 
+/// adapt_distributed with `d` gives the serial run's mesh bit for bit; the serial result.
+AdaptToMetricResult expect_the_serial_run(const Mesh& start, const std::vector<double>& metric,
+                                          const AdaptToMetricOptions& opt, const DistributedOptions& d) {
+  const AdaptToMetricResult a = adapt_distributed(start, metric, "m", opt, d, adapt_parts_in_turn);
+  AdaptToMetricResult b = adapt_to_metric(start, metric, "m", opt);
+  EXPECT_EQ(a.mesh.xyz, b.mesh.xyz);
+  EXPECT_EQ(a.mesh.tetrahedra, b.mesh.tetrahedra);
+  EXPECT_EQ(a.mesh.triangles, b.mesh.triangles);
+  return b;
+}
+
 TEST(Distributed, OnePartIsTheSerialRun) {
   const Mesh start = cube_grid(4, 4, 4);
   AdaptToMetricOptions opt;
   opt.log.verbosity = -1;
-  const std::vector<double> metric = uniform_metric(start, 0.15);
   DistributedOptions d;
   d.parts = 1;
-  const AdaptToMetricResult a = adapt_distributed(start, metric, "m", opt, d, adapt_parts_in_turn);
-  const AdaptToMetricResult b = adapt_to_metric(start, metric, "m", opt);
-  EXPECT_EQ(a.mesh.xyz, b.mesh.xyz);
-  EXPECT_EQ(a.mesh.tetrahedra, b.mesh.tetrahedra);
+  expect_the_serial_run(start, uniform_metric(start, 0.15), opt, d);
 }
 
 TEST(Distributed, ASmallMeshIsTheSerialRunAndALargerOneGetsFewerParts) {
@@ -155,13 +162,9 @@ TEST(Distributed, ASmallMeshIsTheSerialRunAndALargerOneGetsFewerParts) {
   const std::vector<double> metric = testing::sample_metric(start, testing::linear_2d_metric);
   DistributedOptions d;
   d.parts = 4;
-  const AdaptToMetricResult a = adapt_distributed(start, metric, "m", opt, d, adapt_parts_in_turn);
-  const AdaptToMetricResult b = adapt_to_metric(start, metric, "m", opt);
-  EXPECT_EQ(a.mesh.xyz, b.mesh.xyz);
-  EXPECT_EQ(a.mesh.triangles, b.mesh.triangles);
-  // with a smaller bound, two parts of the four asked (the others empty): not the serial mesh,
-  // and one whose cuts were frozen (two rounds' cuts are logged, not returned: the count is seen
-  // through the parts the adapter is given)
+  const AdaptToMetricResult b = expect_the_serial_run(start, metric, opt, d);
+  // with a bound of 0.6 of the expected count, two parts of the four asked, the other two empty
+  // (seen in what the adapter is given), and a valid mesh
   d.min_part_cells = 0.6 * b.expected_elements;
   int non_empty = -1;
   auto count_parts = [&](std::vector<MeshPart>& parts, const AdaptToMetricOptions& o, AdaptResult& counts) {
