@@ -48,6 +48,13 @@ for r in 0 1; do
   [ -s "$W/ranks.$r.mesh" ] && "$ANISO" stats "$W/ranks.$r.mesh" >/dev/null && pass "rank $r wrote its part" || fail "rank $r: no valid ranks.$r.mesh"
 done
 
+# a mesh expected to make fewer than 10^4 elements a part (--part-cells) is the serial run on
+# rank 0, the other ranks idle and end
+"$ANISO" generate cube 3 -o "$W/small.mesh" >/dev/null
+expect_rc 0 "np 2 on a small mesh" timeout 120 "${MPIRUN[@]}" -np 2 "$ANISO" adapt "$W/small.mesh" --hmax 0.3 -o "$W/small.np2.mesh" -v 0
+"$ANISO" adapt "$W/small.mesh" --hmax 0.3 -o "$W/small.serial.mesh" -v 0 || fail "small: serial run"
+cmp -s "$W/small.np2.mesh" "$W/small.serial.mesh" && pass "np 2 on a small mesh is the serial run" || fail "np 2 on a small mesh differs from the serial run"
+
 # more ranks than cells: the empty parts end too (no rank waits)
 "$ANISO" generate cube 1 -o "$W/one.mesh" >/dev/null
 # (six cells cut eight ways are all cut: the run ends with its targets unmet, exit 1, its mesh valid)
