@@ -46,7 +46,8 @@ AdaptToMetricResult adapt_distributed(const Mesh& mesh, std::vector<double> metr
   if (distributed.rounds < 0) throw InputError("rounds", 0, "at least one round (0: the default)");
   if (distributed.parts == 1) return adapt_to_metric(mesh, std::move(metric), metric_source, options);
   const int dim = mesh.n_tetrahedra() > 0 ? 3 : 2;
-  // Fewer parts for a small mesh (the others stay empty), none below two: see min_part_cells.
+  // Fewer parts for a small mesh (the others stay empty; one part is the serial run): see
+  // min_part_cells.
   // The field as given decides (a bad metric is refused below, by the serial rules).
   const int n_parts = [&] {
     if (!(distributed.min_part_cells > 0) || mesh.n_vertices() == 0 || metric.size() != static_cast<size_t>(sym_size(dim)) * static_cast<size_t>(mesh.n_vertices()))
