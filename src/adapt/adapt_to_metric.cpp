@@ -7,7 +7,7 @@
 
 #include "adapt/run.hpp"
 #include "core/error.hpp"
-#include "mesh/adjacency_3d.hpp"
+#include "mesh/adjacency.hpp"
 #include "mesh/check.hpp"
 #include "mesh/edges.hpp"
 #include "metric/boundary_hausdorff.hpp"
@@ -152,7 +152,7 @@ std::string unmet_targets(const AdaptResult& engine, Index cells, double expecte
 }
 
 CellAdjacency cell_adjacency(const Mesh& mesh) {
-  return mesh.n_tetrahedra() > 0 ? build_tet_adjacency(mesh.tetrahedra, mesh.n_vertices())
+  return mesh.n_tetrahedra() > 0 ? build_adjacency(mesh.tetrahedra, 4, mesh.n_vertices())
                                  : build_adjacency(mesh.triangles, 3, mesh.n_vertices());
 }
 

@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "core/error.hpp"
-#include "mesh/adjacency_3d.hpp"
+#include "mesh/adjacency.hpp"
 #include "mesh/hilbert_3d.hpp"
 
 namespace aniso {
@@ -47,7 +47,7 @@ void attach_facets(const Mesh& mesh, SimplexMesh<D, A>& m) {
 template <int D, int A>
 SimplexMesh<D, A> SimplexMesh<D, A>::from_mesh(const Mesh& mesh) {
   ANISO_CHECK(mesh.dim == A && mesh.cell_dim() == D, "SimplexMesh: the mesh's dimensions");
-  if constexpr (D == 3) return from_mesh(mesh, build_tet_adjacency(mesh.tetrahedra, mesh.n_vertices()));
+  if constexpr (D == 3) return from_mesh(mesh, build_adjacency(mesh.tetrahedra, 4, mesh.n_vertices()));
   else return from_mesh(mesh, build_adjacency(mesh.triangles, 3, mesh.n_vertices()));
 }
 

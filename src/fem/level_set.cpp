@@ -8,7 +8,7 @@
 #include <type_traits>
 
 #include "core/error.hpp"
-#include "mesh/adjacency_3d.hpp"
+#include "mesh/adjacency.hpp"
 #include "mesh/edges.hpp"
 #include "mesh/measure.hpp"
 
@@ -460,7 +460,7 @@ std::vector<double> propagated_distances(const Mesh& mesh, const std::vector<dou
     }
     return better;
   };
-  const CellAdjacency adjacency = build_tet_adjacency(mesh.tetrahedra, nv);
+  const CellAdjacency adjacency = build_adjacency(mesh.tetrahedra, 4, nv);
   // the cell of a piece and its face neighbours
   auto try_around = [&](Index piece, Index w) {
     const Index t = cell_of_piece[piece];

@@ -1,7 +1,6 @@
 #include "mesh/adjacency.hpp"
 
 #include <algorithm>
-#include <tuple>
 
 #include "core/error.hpp"
 
@@ -16,50 +15,78 @@ void sorted_facet(const Index* cell, int k, int i, Index* out) {
     for (int b = a; b > 0 && out[b - 1] > out[b]; --b) std::swap(out[b - 1], out[b]);
 }
 
-CellAdjacency build_adjacency(const std::vector<Index>& cells, int k, Index n_vertices) {
-  ANISO_CHECK(k == 3 || k == 4, "adjacency is built for triangles or tetrahedra");
-  const Index n_cells = static_cast<Index>(cells.size() / k);
-  CellAdjacency adj;
-  adj.k = k;
-  adj.neighbor.assign(cells.size(), kNone);
-  adj.vertex_cell.assign(n_vertices, kNone);
+namespace {
 
-  // Every facet as its sorted vertex key (3 slots, the third kNone for edges) and its slot
-  // k*cell + local facet; after sorting by key, a shared facet is two equal neighbours.
-  std::vector<Index> key;
-  std::vector<Index> slot;
-  key.reserve(cells.size() * 3);
-  slot.reserve(cells.size());
+/// The facets of cells of K vertices filed under their smallest vertex (a CSR table), matched
+/// within each vertex's short list: O(n), where a global sort of the facet keys was a sixth of a
+/// distributed planar run (it is built for every part, every round, and for the partition).
+template <int K>
+CellAdjacency build(const std::vector<Index>& cells, Index n_vertices) {
+  constexpr int kF = K - 1;  // vertices of a facet
+  const Index n_cells = static_cast<Index>(cells.size() / K);
+  CellAdjacency adj;
+  adj.k = K;
+  adj.neighbor.assign(cells.size(), kNone);
+  adj.vertex_cell.assign(static_cast<size_t>(n_vertices), kNone);
+  struct FacetRef {
+    Index rest[kF - 1];  ///< its vertices after the smallest, sorted
+    Index slot;          ///< K*cell + local facet; -1 once matched or left unlinked
+  };
+  auto facet = [&](Index c, int i, Index* f) { sorted_facet(&cells[static_cast<size_t>(K) * c], K, i, f); };
+  std::vector<Index> start(static_cast<size_t>(n_vertices) + 1, 0);
   for (Index c = 0; c < n_cells; ++c) {
-    const Index* cell = &cells[static_cast<size_t>(k) * c];
-    if (cell[0] < 0) continue;
-    for (int j = 0; j < k; ++j) adj.vertex_cell[cell[j]] = c;
-    for (int i = 0; i < k; ++i) {
-      Index f[3] = {kNone, kNone, kNone};
-      sorted_facet(cell, k, i, f);
-      key.insert(key.end(), f, f + 3);
-      slot.push_back(k * c + i);
+    if (cells[static_cast<size_t>(K) * c] < 0) continue;  // dead
+    for (int i = 0; i < K; ++i) {
+      Index f[kF];
+      facet(c, i, f);
+      ++start[f[0] + 1];
+      adj.vertex_cell[cells[static_cast<size_t>(K) * c + i]] = c;
     }
   }
-  auto tie = [&](Index a) { return std::make_tuple(key[3 * a], key[3 * a + 1], key[3 * a + 2]); };
-  std::vector<Index> order(slot.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<Index>(i);
-  std::sort(order.begin(), order.end(), [&](Index a, Index b) { return tie(a) < tie(b); });
-  for (size_t s = 0; s < order.size();) {
-    size_t e = s + 1;
-    while (e < order.size() && tie(order[e]) == tie(order[s])) ++e;
-    const Index first = slot[order[s]];
-    if (e - s == 2) {
-      const Index second = slot[order[s + 1]];
-      adj.neighbor[first] = second;
-      adj.neighbor[second] = first;
-    } else if (e - s > 2) {
-      ++adj.nonmanifold_facets;
-      if (adj.first_nonmanifold_cell == kNone) adj.first_nonmanifold_cell = first / k;
+  for (Index v = 0; v < n_vertices; ++v) start[v + 1] += start[v];
+  std::vector<FacetRef> facets(static_cast<size_t>(start[n_vertices]));
+  std::vector<Index> fill(start.begin(), start.end() - 1);
+  for (Index c = 0; c < n_cells; ++c) {
+    if (cells[static_cast<size_t>(K) * c] < 0) continue;
+    for (int i = 0; i < K; ++i) {
+      Index f[kF];
+      facet(c, i, f);
+      FacetRef& r = facets[fill[f[0]]++];
+      std::copy(f + 1, f + kF, r.rest);
+      r.slot = K * c + i;
     }
-    s = e;
+  }
+  auto same = [](const FacetRef& a, const FacetRef& b) { return std::equal(a.rest, a.rest + kF - 1, b.rest); };
+  for (Index v = 0; v < n_vertices; ++v) {
+    for (Index i = start[v]; i < start[v + 1]; ++i) {
+      if (facets[i].slot < 0) continue;
+      Index match = kNone, extra = 0;
+      for (Index j = i + 1; j < start[v + 1]; ++j) {
+        if (facets[j].slot < 0 || !same(facets[i], facets[j])) continue;
+        if (match == kNone) match = j;
+        else ++extra;
+      }
+      if (match == kNone) continue;  // a boundary facet
+      if (extra > 0) {  // three or more cells: all of them left unlinked
+        ++adj.nonmanifold_facets;
+        if (adj.first_nonmanifold_cell == kNone) adj.first_nonmanifold_cell = facets[i].slot / K;
+        for (Index j = i + 1; j < start[v + 1]; ++j)
+          if (facets[j].slot >= 0 && same(facets[i], facets[j])) facets[j].slot = -1;
+        continue;
+      }
+      adj.neighbor[facets[i].slot] = facets[match].slot;
+      adj.neighbor[facets[match].slot] = facets[i].slot;
+      facets[match].slot = -1;
+    }
   }
   return adj;
+}
+
+}  // namespace
+
+CellAdjacency build_adjacency(const std::vector<Index>& cells, int k, Index n_vertices) {
+  ANISO_CHECK(k == 3 || k == 4, "adjacency is built for triangles or tetrahedra");
+  return k == 3 ? build<3>(cells, n_vertices) : build<4>(cells, n_vertices);
 }
 
 }  // namespace aniso

@@ -21,7 +21,7 @@ struct CellAdjacency {
 };
 
 /// Builds the adjacency of `cells` (stride k, entries < n_vertices; a cell whose first entry is
-/// negative is dead and skipped). O(n log n).
+/// negative is dead and skipped). O(n): facets filed under their smallest vertex.
 CellAdjacency build_adjacency(const std::vector<Index>& cells, int k, Index n_vertices);
 
 /// Sorted vertices of facet `i` (opposite local vertex i) of a cell given by its k vertices.

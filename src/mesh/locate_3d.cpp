@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "core/predicates.hpp"
-#include "mesh/adjacency_3d.hpp"
+#include "mesh/adjacency.hpp"
 
 namespace aniso {
 
@@ -25,7 +25,7 @@ double orient(const double* a, const double* b, const double* c, const double* d
 }  // namespace
 
 TetLocator::TetLocator(const std::vector<double>& xyz, const std::vector<Index>& tets)
-    : TetLocator(xyz, tets, build_tet_adjacency(tets, static_cast<Index>(xyz.size() / 3))) {}
+    : TetLocator(xyz, tets, build_adjacency(tets, 4, static_cast<Index>(xyz.size() / 3))) {}
 
 TetLocator::TetLocator(const std::vector<double>& xyz, const std::vector<Index>& tets, CellAdjacency adjacency)
     : xyz_(xyz), tet_(tets), adj_(std::move(adjacency)) {

@@ -29,7 +29,7 @@ class TetLocator {
   /// Copies nothing: `xyz` (stride 3) and `tets` (stride 4, positively oriented) must outlive
   /// the locator.
   TetLocator(const std::vector<double>& xyz, const std::vector<Index>& tets);
-  /// The same with the adjacency of `tets` already built (build_tet_adjacency).
+  /// The same with the adjacency of `tets` already built (build_adjacency(tets, 4, n)).
   TetLocator(const std::vector<double>& xyz, const std::vector<Index>& tets, CellAdjacency adjacency);
 
   /// Locates p starting from `hint` (any tetrahedron index, or kNone).

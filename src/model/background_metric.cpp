@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
-#include "mesh/adjacency_3d.hpp"
+#include "mesh/adjacency.hpp"
 #include "metric/eigen.hpp"
 
 namespace aniso {
@@ -13,7 +13,7 @@ namespace {
 CellAdjacency adjacency_of(const Mesh& mesh, int dim, const CellAdjacency* given) {
   if (given) return *given;
   return dim == 2 ? build_adjacency(mesh.triangles, 3, mesh.n_vertices())
-                  : build_tet_adjacency(mesh.tetrahedra, mesh.n_vertices());
+                  : build_adjacency(mesh.tetrahedra, 4, mesh.n_vertices());
 }
 
 Index located_cell(const Location& loc) { return loc.triangle; }

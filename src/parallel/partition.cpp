@@ -8,7 +8,6 @@
 
 #include "core/error.hpp"
 #include "mesh/adjacency.hpp"
-#include "mesh/adjacency_3d.hpp"
 
 namespace aniso {
 
@@ -26,7 +25,7 @@ std::vector<int> partition_cells(const Mesh& mesh, const std::vector<double>& wo
     for (Index c = 0; c < n; ++c) part[c] = static_cast<int>(c);
     return part;
   }
-  const CellAdjacency adj = volume ? build_tet_adjacency(cells, mesh.n_vertices()) : build_adjacency(cells, 3, mesh.n_vertices());
+  const CellAdjacency adj = build_adjacency(cells, k, mesh.n_vertices());
   // cells near an avoided vertex: touching one, then one ring of cells more
   std::vector<char> near(static_cast<size_t>(n), 0);
   if (avoid) {

@@ -11,7 +11,6 @@
 #include "core/error.hpp"
 #include "core/vec.hpp"
 #include "mesh/adjacency.hpp"
-#include "mesh/adjacency_3d.hpp"
 #include "mesh/measure.hpp"
 #include "metric/spd.hpp"
 
@@ -79,7 +78,7 @@ struct Indexed {
   std::unordered_map<Key<2>, Index, KeyHash<2>> ridge;  ///< 3D: its edges array
   explicit Indexed(const Mesh& m)
       : mesh(m),
-        adjacency(D == 3 ? build_tet_adjacency(m.tetrahedra, m.n_vertices()) : build_adjacency(m.triangles, 3, m.n_vertices())) {
+        adjacency(build_adjacency(cells_of<D>(m), D + 1, m.n_vertices())) {
     const std::vector<Index>& f = D == 2 ? m.edges : m.triangles;
     for (size_t i = 0; i < f.size() / D; ++i) facet.emplace(sorted_key<D>(&f[D * i]), static_cast<Index>(i));
     if constexpr (D == 3)

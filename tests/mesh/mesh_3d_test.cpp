@@ -2,10 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <random>
 
 #include "mesh/adjacency.hpp"
-#include "mesh/adjacency_3d.hpp"
 #include "fixtures.hpp"
 #include "mesh/generate.hpp"
 #include "mesh/hilbert_3d.hpp"
@@ -42,12 +42,30 @@ TEST(Hilbert, OrderIsAPermutation) {
   for (int s : seen) EXPECT_EQ(s, 1);
 }
 
-TEST(TetAdjacency, MatchesTheGenericBuilder) {
+/// The adjacency by brute force: every pair of live cells sharing a facet's vertex set.
+static CellAdjacency brute_force_adjacency(const std::vector<Index>& cells, int k) {
+  CellAdjacency adj;
+  adj.neighbor.assign(cells.size(), kNone);
+  std::map<std::vector<Index>, std::vector<Index>> slots;  // sorted facet -> k*cell + i
+  for (size_t c = 0; c < cells.size() / k; ++c) {
+    if (cells[k * c] < 0) continue;
+    for (int i = 0; i < k; ++i) {
+      std::vector<Index> f(k - 1);
+      sorted_facet(&cells[k * c], k, i, f.data());
+      slots[f].push_back(static_cast<Index>(k * c + i));
+    }
+  }
+  for (const auto& [facet, s] : slots)
+    if (s.size() == 2) adj.neighbor[s[0]] = s[1], adj.neighbor[s[1]] = s[0];
+    else if (s.size() > 2) ++adj.nonmanifold_facets;
+  return adj;
+}
+
+TEST(Adjacency, MatchesBruteForceOnTetrahedraAndTriangles) {
   Mesh m = cube_grid(3, 4, 5);
-  m.tetrahedra[4 * 17] = kNone;  // a dead tetrahedron is skipped by both
-  const CellAdjacency a = build_tet_adjacency(m.tetrahedra, m.n_vertices());
-  const CellAdjacency b = build_adjacency(m.tetrahedra, 4, m.n_vertices());
-  EXPECT_EQ(a.neighbor, b.neighbor);
+  m.tetrahedra[4 * 17] = kNone;  // a dead tetrahedron is skipped
+  const CellAdjacency a = build_adjacency(m.tetrahedra, 4, m.n_vertices());
+  EXPECT_EQ(a.neighbor, brute_force_adjacency(m.tetrahedra, 4).neighbor);
   EXPECT_EQ(a.nonmanifold_facets, 0);
   for (Index v = 0; v < m.n_vertices(); ++v) {
     const Index t = a.vertex_cell[v];
@@ -55,6 +73,14 @@ TEST(TetAdjacency, MatchesTheGenericBuilder) {
     const Index* p = &m.tetrahedra[4 * static_cast<size_t>(t)];
     EXPECT_TRUE(p[0] == v || p[1] == v || p[2] == v || p[3] == v);
   }
+  // the boundary triangles of the grid, and a fan of three triangles on one edge (non-manifold)
+  std::vector<Index> tri = m.triangles;
+  tri.insert(tri.end(), {0, 1, 7, 0, 1, 8, 1, 0, 9});
+  const CellAdjacency b = build_adjacency(tri, 3, m.n_vertices());
+  const CellAdjacency r = brute_force_adjacency(tri, 3);
+  EXPECT_EQ(b.neighbor, r.neighbor);
+  EXPECT_EQ(b.nonmanifold_facets, r.nonmanifold_facets);
+  EXPECT_GE(b.nonmanifold_facets, 1);
 }
 
 TEST(TetAdjacency, CountsAFaceSharedByThreeTetrahedra) {
@@ -65,7 +91,7 @@ TEST(TetAdjacency, CountsAFaceSharedByThreeTetrahedra) {
   m.add_tetrahedron(0, 1, 2, 3);
   m.add_tetrahedron(0, 2, 1, 4);
   m.add_tetrahedron(0, 1, 2, 3);  // the same face once more
-  const CellAdjacency a = build_tet_adjacency(m.tetrahedra, m.n_vertices());
+  const CellAdjacency a = build_adjacency(m.tetrahedra, 4, m.n_vertices());
   EXPECT_GE(a.nonmanifold_facets, 1);
 }
 
