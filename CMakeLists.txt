@@ -84,7 +84,8 @@ aniso_layer(pipeline DEPS aniso_adapt aniso_fem aniso_io aniso_metric aniso_expr
 # Distributed adaptation by parts (METIS: Debian's libmetis-dev, which ships no CMake config)
 find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
 find_library(METIS_LIBRARY metis REQUIRED)
-aniso_layer(parallel DEPS aniso_adapt ${METIS_LIBRARY})
+find_package(Threads REQUIRED)  # --threads: parts adapted on threads (src/parallel/distributed.cpp)
+aniso_layer(parallel DEPS aniso_adapt ${METIS_LIBRARY} Threads::Threads)
 target_include_directories(aniso_parallel PRIVATE ${METIS_INCLUDE_DIR})
 
 # What the command line and the Python module share: the reports (text and JSON), reading

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Cost per element from 10^4 to 10^7 elements (issue 17): one `aniso adapt` per row, in the plane
-# and in space, serial and `mpirun -np 2` (np 1 is the serial run bit for bit: tests/cli/mpi_cli.sh),
+# and in space, serial, `--threads 2` and `mpirun -np 2` (np 1 is the serial run bit for bit:
+# tests/cli/mpi_cli.sh; --threads 2 the same mesh as -np 2),
 # input read and output written (.meshb), gradation off. The field is the linear layer of
 # bench/memory.sh (sizes 0.1 along it, 0.001 + 2(0.1 − 0.001)|t − 0.5| across), every size divided
 # by a factor that sets the count, from a grid that grows with it (50x50 and 20^3 at 10^6).
 # Measured: wall seconds and peak resident memory (/usr/bin/time; under mpirun the largest
 # process), elements per second and bytes per element, and the edges in band in the analytic
-# field re-sampled at the output's vertices (aniso stats). Threads: none yet (issue 17 item 3).
+# field re-sampled at the output's vertices (aniso stats).
 # Writes a markdown table on stdout and, with PLOT=file.png, a plot (python3-matplotlib, installed
 # here when missing). COUNTS="4 5 6 7" chooses the decades (10^k elements).
 # Usage: bench/scaling.sh [build/bin/aniso]
@@ -48,7 +49,7 @@ row() {  # DIM DECADE LABEL CMD...
   local f; f=$(factor "$dim" "$decade")
   read -r -a t <<<"$(tensor "$dim" "$f")"
   "$ANISO" metric "$in" --tensor "${t[@]}" -o "$W/in.solb" -v -1
-  /usr/bin/time -f "%M %e" -o "$W/time" "$@" "$ANISO" adapt "$in" --metric "$W/in.solb" -o "$W/out.meshb" --hgrad -1 -v -1 || true
+  /usr/bin/time -f "%M %e" -o "$W/time" "$@" "$ANISO" adapt "$in" --metric "$W/in.solb" -o "$W/out.meshb" --hgrad -1 -v -1 ${ROW_ARGS:-} || true
   "$ANISO" metric "$W/out.meshb" --tensor "${t[@]}" -o "$W/band.solb" -v -1
   "$ANISO" stats "$W/out.meshb" --metric "$W/band.solb" --json >"$W/s.json"
   /usr/bin/python3 - "$W/s.json" "$W/time" "$dim" "$label" >>"$W/rows" <<'PY'
@@ -62,6 +63,7 @@ PY
 for dim in 2 3; do
   for d in $COUNTS; do
     row "$dim" "$d" serial
+    ROW_ARGS="--threads 2" row "$dim" "$d" "--threads 2"
     row "$dim" "$d" "mpirun -np 2" mpirun -np 2
   done
 done
@@ -82,7 +84,7 @@ if sys.argv[2]:
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(1, 2, figsize=(10, 4))
     for dim, marker in ((2, "o"), (3, "s")):
-        for label, style in (("serial", "-"), ("mpirun -np 2", "--")):
+        for label, style in (("serial", "-"), ("--threads 2", ":"), ("mpirun -np 2", "--")):
             pts = sorted((n, n / wall, kb * 1024 / n) for d, l, n, band, kb, wall in data if d == dim and l == label)
             if not pts:
                 continue

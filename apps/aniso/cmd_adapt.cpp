@@ -43,6 +43,7 @@ struct AdaptArgs {
   std::vector<double> domain;  // --domain u0 u1 v0 v1
   DistributedOptions distributed;  // --parts K --rounds R: adaptation by parts (in turn, or on MPI ranks)
   bool rank_files = false;         // under mpirun: each rank also writes its last part (OUT.<rank>.mesh)
+  int threads = 1;                 // --threads N: N parts adapted at once on N threads
 };
 
 /// aniso adapt --parametric "X; Y; Z" --domain u0 u1 v0 v1: the parameter rectangle meshed to
@@ -293,6 +294,13 @@ int run_adapt(AdaptArgs& a) {
     if (a.output.empty()) a.output = default_output_path(a.input);
     if (world.rank > 0) return mpi_worker(part_options(a.opt), a.rank_files ? rank_file_path(a.output, world.rank) : "");
   }
+  if (a.threads < 1) throw InputError("--threads", 0, "at least 1 thread");
+  if (a.threads > 1) {
+    if (world.size > 1) throw InputError("--threads", 0, "under mpirun the parts are the ranks: no --threads");
+    if (a.distributed.parts > 1 && a.distributed.parts != a.threads)
+      throw InputError("--threads", 0, "one part a thread: --parts " + std::to_string(a.distributed.parts) + " with --threads " + std::to_string(a.threads));
+    a.distributed.parts = a.threads;
+  }
   Stopwatch total;
   Stopwatch sw;
   if (a.output.empty()) a.output = default_output_path(a.input);
@@ -326,7 +334,9 @@ int run_adapt(AdaptArgs& a) {
   AdaptToMetricResult res =
       a.distributed.parts > 1
           ? adapt_distributed(in, std::move(metric), metric_source, a.opt, a.distributed,
-                              world.size > 1 ? mpi_part_adapter(&own) : PartAdapter(adapt_parts_in_turn))
+                              world.size > 1   ? mpi_part_adapter(&own)
+                              : a.threads > 1 ? PartAdapter(adapt_parts_on_threads)
+                                              : PartAdapter(adapt_parts_in_turn))
           : adapt_to_metric(in, std::move(metric), metric_source, a.opt);
   if (world.size > 1) {
     mpi_release_workers();
@@ -409,6 +419,10 @@ Command add_adapt(CLI::App& root) {
   app->add_option("--parts", args->distributed.parts,
                   "adapt by K parts with frozen cuts, repartitioned every round (what mpirun -np K does, here in one process)");
   app->add_option("--rounds", args->distributed.rounds, "--parts: rounds of (partition, adapt the parts, merge), default 3 in 2D, 2 in 3D");
+  app->add_option("--threads", args->threads,
+                  "adapt by N parts at once on N threads (the --parts scheme; default 1; the same mesh as --parts N)");
+  app->add_option("--round-rings", args->distributed.round_rings,
+                  "--parts: rounds after the first adapt the cells within N rings of the last cuts (default 16; 0: the whole mesh)");
   app->add_option("--part-cells", args->distributed.min_part_cells,
                   "--parts: at least this many expected elements per part, fewer parts otherwise (default 10000; 0: always K)");
   app->add_flag("--rank-files", args->rank_files, "under mpirun: each rank also writes its last part to OUT.<rank>.mesh");

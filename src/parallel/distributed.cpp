@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <thread>
 
 #include "core/error.hpp"
 #include "core/timer.hpp"
@@ -11,24 +13,49 @@
 
 namespace aniso {
 
+void add_counts(AdaptResult& counts, const AdaptResult& r) {
+  for (int k = 0; k < static_cast<int>(OpResult::kCount); ++k) {
+    counts.split.n[k] += r.split.n[k];
+    counts.collapse.n[k] += r.collapse.n[k];
+    counts.swap.n[k] += r.swap.n[k];
+    counts.smooth.n[k] += r.smooth.n[k];
+  }
+  counts.passes = std::max(counts.passes, r.passes);
+  counts.converged = counts.converged && r.converged;
+  counts.hit_max_cells = counts.hit_max_cells || r.hit_max_cells;
+}
+
 void adapt_one_part(MeshPart& part, const AdaptToMetricOptions& options, AdaptResult& counts) {
   if (part.mesh.n_cells() == 0) return;
   AdaptToMetricResult r = adapt_to_metric(part.mesh, std::move(part.metric), "the metric", options);
   part.mesh = std::move(r.mesh);
   part.metric = std::move(r.metric);
-  for (int k = 0; k < static_cast<int>(OpResult::kCount); ++k) {
-    counts.split.n[k] += r.engine.split.n[k];
-    counts.collapse.n[k] += r.engine.collapse.n[k];
-    counts.swap.n[k] += r.engine.swap.n[k];
-    counts.smooth.n[k] += r.engine.smooth.n[k];
-  }
-  counts.passes = std::max(counts.passes, r.engine.passes);
-  counts.converged = counts.converged && r.engine.converged;
-  counts.hit_max_cells = counts.hit_max_cells || r.engine.hit_max_cells;
+  add_counts(counts, r.engine);
 }
 
 void adapt_parts_in_turn(std::vector<MeshPart>& parts, const AdaptToMetricOptions& options, AdaptResult& counts) {
   for (MeshPart& p : parts) adapt_one_part(p, options, counts);
+}
+
+void adapt_parts_on_threads(std::vector<MeshPart>& parts, const AdaptToMetricOptions& options, AdaptResult& counts) {
+  // Each part is a mesh of its own and the adaptation keeps no state outside its arguments, so
+  // the parts need no locking; the counts are added in part order (the same totals every run).
+  std::vector<AdaptResult> each(parts.size());
+  std::vector<std::exception_ptr> errors(parts.size());
+  auto run = [&](size_t i) {
+    try {
+      adapt_one_part(parts[i], options, each[i]);
+    } catch (...) {
+      errors[i] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> threads;
+  for (size_t i = 1; i < parts.size(); ++i) threads.emplace_back(run, i);
+  if (!parts.empty()) run(0);
+  for (std::thread& t : threads) t.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);  // the first part's error, as in turn
+  for (const AdaptResult& r : each) add_counts(counts, r);
 }
 
 AdaptToMetricOptions part_options(const AdaptToMetricOptions& options) {
@@ -65,14 +92,18 @@ AdaptToMetricResult adapt_distributed(const Mesh& mesh, std::vector<double> metr
   res.times.add("prepare", sw.seconds());
   const AdaptToMetricOptions parts_opt = part_options(options);
   MeshPart current{mesh, std::move(metric)};
-  // The coarse stage brings the first cuts to about the field's sizes. On tetrahedra always: from
-  // the start's cuts the parts stall (polar-1 from 10³: 14k tetrahedra, 49% in band, against 45k
-  // and 80% serial). In the plane parts refine from any cut, and from a start finer than the
+  // The coarse stage brings the first cuts to about the field's sizes. On tetrahedra unless the
+  // start has half the expected count already (an adapted mesh adapted again: its cuts are at the
+  // field's sizes, and the stage would throw its work away — polar-1's 5-cycle protocol by 2
+  // threads fell from 98.8% in band to 96.8%, and was 98.8% again without the stage): from a
+  // coarse start's cuts the parts stall (polar-1 from 10³: 14k tetrahedra, 49% in band, against
+  // 45k and 80% serial). In the plane parts refine from any cut, and from a start finer than the
   // stage's mesh would be the stage would make the parts' background coarser than the start's:
   // linear-2d from 20x20 (800 cells, the stage 400) had 77.9% of its edges in band against 81.5%
   // without it and 81.9% serial; from 60x60 to 122k triangles it makes the run 2.3x faster.
   const double stage_cells = res.expected_elements / std::pow(distributed.coarse, dim);
-  if (distributed.coarse > 1 && (dim == 3 || stage_cells > mesh.n_cells())) {
+  const bool coarse_start = dim == 3 ? mesh.n_cells() < 0.5 * res.expected_elements : stage_cells > mesh.n_cells();
+  if (distributed.coarse > 1 && coarse_start) {
     sw.restart();
     const double scale = distributed.coarse * distributed.coarse;
     std::vector<double> coarser = current.metric;
@@ -91,30 +122,59 @@ AdaptToMetricResult adapt_distributed(const Mesh& mesh, std::vector<double> metr
   std::vector<char> previous_cuts;
   res.engine.converged = true;
   const int rounds = distributed.rounds > 0 ? distributed.rounds : dim == 2 ? 3 : 2;
-  for (int round = 0; round < rounds; ++round) {
-    sw.restart();
-    const std::vector<int> part = partition_cells(current.mesh, cell_work(current.mesh, current.metric), n_parts,
-                                                  round > 0 ? &previous_cuts : nullptr);
-    std::vector<char> on_cut;
-    std::vector<MeshPart> parts = split_mesh(current.mesh, current.metric, part, distributed.parts, on_cut);
-    res.times.add("partition", sw.seconds());
-    sw.restart();
-    adapt_parts(parts, parts_opt, res.engine);
-    res.times.add("parts", sw.seconds());
-    sw.restart();
-    current = merge_parts(current.mesh, current.metric, on_cut, parts, &previous_cuts);
-    res.times.add("merge", sw.seconds());
+  auto report = [&](int round) {
     char line[160];
     std::snprintf(line, sizeof line, "round %d: %lld cells in %d parts", round + 1,
                   static_cast<long long>(current.mesh.n_cells()), n_parts);
     options.log.info(2, line);
     if (options.on_phase) options.on_phase("round", current.mesh.n_cells(), current.mesh.n_vertices());
+  };
+  // partition (away from `avoid`'s vertices), adapt the parts, merge; `cuts` gets the new cuts
+  auto by_parts = [&](MeshPart& whole, const std::vector<char>* avoid, std::vector<char>& cuts) {
+    Stopwatch all;
+    sw.restart();
+    const std::vector<int> part = partition_cells(whole.mesh, cell_work(whole.mesh, whole.metric), n_parts, avoid);
+    std::vector<char> on_cut;
+    std::vector<MeshPart> parts = split_mesh(whole.mesh, whole.metric, part, distributed.parts, on_cut);
+    res.times.add("partition", sw.seconds());
+    sw.restart();
+    adapt_parts(parts, parts_opt, res.engine);
+    res.times.add("parts", sw.seconds());
+    sw.restart();
+    whole = merge_parts(whole.mesh, whole.metric, on_cut, parts, &cuts);
+    res.times.add("merge", sw.seconds());
+    return all.seconds();
+  };
+  by_parts(current, nullptr, previous_cuts);
+  report(0);
+  for (int round = 1; round < rounds; ++round) {
+    if (distributed.round_rings > 0) {
+      // Only the zone of the last cuts, itself by parts cut across it: the rest was adapted
+      // once and gains little from more (a converged mesh adapted again costs 0.7 of a fresh
+      // run in the plane: every round redid the whole mesh's polish).
+      Stopwatch zone_clock;
+      double inside = 0;
+      std::vector<char> cuts;
+      current = readapt_zone(current, previous_cuts, distributed.round_rings,
+                             [&](MeshPart& zone, std::vector<char>& marks) {
+                               std::vector<char> zone_cuts;
+                               inside += by_parts(zone, &marks, zone_cuts);
+                               marks.swap(zone_cuts);
+                             }, &cuts);
+      previous_cuts.swap(cuts);
+      res.times.add("zone cut", zone_clock.seconds() - inside);  // cutting the zone out and back in
+    } else {
+      std::vector<char> cuts;
+      by_parts(current, &previous_cuts, cuts);
+      previous_cuts.swap(cuts);
+    }
+    report(round);
   }
   // the last round's cuts, frozen in it, adapted once more here with the cells around them
   if (distributed.zone_rings > 0) {
     sw.restart();
     current = readapt_zone(current, previous_cuts, distributed.zone_rings,
-                           [&](MeshPart& zone) { adapt_one_part(zone, parts_opt, res.engine); });
+                           [&](MeshPart& zone, std::vector<char>&) { adapt_one_part(zone, parts_opt, res.engine); });
     res.times.add("zone", sw.seconds());
   }
   res.mesh = std::move(current.mesh);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <type_traits>
 #include <unordered_map>
 
 #include "adapt/simplex.hpp"
@@ -278,7 +279,8 @@ MeshPart merge(const Indexed<D>& in, const std::vector<double>& in_metric, const
 /// `zone_facets`, by key).
 template <int D>
 MeshPart extract_zone(const MeshPart& whole, const std::vector<char>& in_zone, std::vector<char>& border,
-                  std::unordered_map<Key<D>, Index, KeyHash<D>>& zone_facets) {
+                  std::unordered_map<Key<D>, Index, KeyHash<D>>& zone_facets, const std::vector<char>& marks,
+                  std::vector<char>& zone_marks) {
   const Mesh& m = whole.mesh;
   const std::vector<Index>& cells = cells_of<D>(m);
   const size_t n_cells = cells.size() / (D + 1);
@@ -352,6 +354,9 @@ MeshPart extract_zone(const MeshPart& whole, const std::vector<char>& in_zone, s
     }
   }
   if constexpr (D == 3) copy_ridges(m, local, out.mesh);
+  zone_marks.assign(static_cast<size_t>(out.mesh.n_vertices()), 0);
+  for (Index v = 0; v < m.n_vertices(); ++v)
+    if (local[v] != kNone) zone_marks[local[v]] = marks[v];
   return std::move(build.out);
 }
 
@@ -361,7 +366,8 @@ MeshPart extract_zone(const MeshPart& whole, const std::vector<char>& in_zone, s
 /// removed.
 template <int D>
 MeshPart replace_zone(const MeshPart& whole, const std::vector<char>& in_zone, const std::vector<char>& border,
-                  const std::unordered_map<Key<D>, Index, KeyHash<D>>& zone_facets, const MeshPart& zone) {
+                  const std::unordered_map<Key<D>, Index, KeyHash<D>>& zone_facets, const MeshPart& zone,
+                  const std::vector<char>& zone_marks, std::vector<char>& marks) {
   constexpr int kN = D * (D + 1) / 2;
   const Mesh& m = whole.mesh;
   std::unordered_map<Point3, Index, PointHash> border_at;
@@ -454,6 +460,10 @@ MeshPart replace_zone(const MeshPart& whole, const std::vector<char>& in_zone, c
   // the border vertices' own tags (the zone had them fixed)
   for (Index v = 0; v < m.n_vertices(); ++v)
     if (border[v]) out.mesh.vertex_tags[kept[v]] = m.vertex_tags[v];
+  marks.assign(static_cast<size_t>(out.mesh.n_vertices()), 0);
+  if (zone_marks.size() == static_cast<size_t>(z.n_vertices()))
+    for (Index v = 0; v < z.n_vertices(); ++v)
+      if (zone_marks[v]) marks[to[v]] = 1;
   return out;
 }
 
@@ -506,8 +516,8 @@ std::vector<double> cell_work(const Mesh& mesh, const std::vector<double>& metri
   return mesh.n_tetrahedra() > 0 ? cell_work_in<3>(mesh, metric) : cell_work_in<2>(mesh, metric);
 }
 
-MeshPart readapt_zone(const MeshPart& whole, const std::vector<char>& near, int rings,
-                       const std::function<void(MeshPart&)>& adapt) {
+MeshPart readapt_zone(const MeshPart& whole, const std::vector<char>& near, int rings, const ZoneAdapter& adapt,
+                      std::vector<char>* marks_out) {
   const Mesh& m = whole.mesh;
   const bool volume = m.n_tetrahedra() > 0;
   const int k = volume ? 4 : 3;
@@ -521,18 +531,21 @@ MeshPart readapt_zone(const MeshPart& whole, const std::vector<char>& near, int 
       if (cell[c])
         for (int i = 0; i < k; ++i) vertex[cells[k * c + i]] = 1;
   }
-  if (std::find(cell.begin(), cell.end(), 1) == cell.end()) return whole;
-  std::vector<char> border(static_cast<size_t>(m.n_vertices()), 0);
-  if (volume) {
-    std::unordered_map<Key<3>, Index, KeyHash<3>> zone_facets;
-    MeshPart zone = extract_zone<3>(whole, cell, border, zone_facets);
-    adapt(zone);
-    return replace_zone<3>(whole, cell, border, zone_facets, zone);
+  std::vector<char> unused;
+  std::vector<char>& marks = marks_out ? *marks_out : unused;
+  if (std::find(cell.begin(), cell.end(), 1) == cell.end()) {
+    marks.assign(static_cast<size_t>(m.n_vertices()), 0);
+    return whole;
   }
-  std::unordered_map<Key<2>, Index, KeyHash<2>> zone_facets;
-  MeshPart zone = extract_zone<2>(whole, cell, border, zone_facets);
-  adapt(zone);
-  return replace_zone<2>(whole, cell, border, zone_facets, zone);
+  std::vector<char> border(static_cast<size_t>(m.n_vertices()), 0), zone_marks;
+  auto run = [&](auto dim) {
+    constexpr int D = decltype(dim)::value;
+    std::unordered_map<Key<D>, Index, KeyHash<D>> zone_facets;
+    MeshPart zone = extract_zone<D>(whole, cell, border, zone_facets, near, zone_marks);
+    adapt(zone, zone_marks);
+    return replace_zone<D>(whole, cell, border, zone_facets, zone, zone_marks, marks);
+  };
+  return volume ? run(std::integral_constant<int, 3>{}) : run(std::integral_constant<int, 2>{});
 }
 
 }  // namespace aniso

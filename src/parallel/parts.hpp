@@ -29,10 +29,15 @@ std::vector<MeshPart> split_mesh(const Mesh& mesh, const std::vector<double>& me
 MeshPart merge_parts(const Mesh& mesh, const std::vector<double>& metric, const std::vector<char>& on_cut,
                      const std::vector<MeshPart>& parts, std::vector<char>* was_cut = nullptr);
 
+/// Adapts a zone in place. `marks` flags its vertices that readapt_zone's `near` flags on the way
+/// in; on the way out, one flag per vertex of the adapted zone (another size reads as none).
+using ZoneAdapter = std::function<void(MeshPart& zone, std::vector<char>& marks)>;
+
 /// The cells within `rings` rings of the vertices flagged in `near` (the last cuts), cut out with
-/// their border to the other cells frozen, adapted by `adapt`, and put back in place.
-MeshPart readapt_zone(const MeshPart& whole, const std::vector<char>& near, int rings,
-                      const std::function<void(MeshPart&)>& adapt);
+/// their border to the other cells frozen, adapted by `adapt`, and put back in place;
+/// `marks_out` (optional) flags the result's vertices the adapter's marks flagged.
+MeshPart readapt_zone(const MeshPart& whole, const std::vector<char>& near, int rings, const ZoneAdapter& adapt,
+                      std::vector<char>* marks_out = nullptr);
 
 /// The expected output of each cell, |K| √det M̄ (M̄ the mean of its vertex metrics): the work of
 /// adapting it, by which parts are balanced.

@@ -95,4 +95,14 @@ expect_rc 2 "output over the input is refused" "$ANISO" adapt "$W/in.mesh" -o "$
 expect_rc 2 "--angle outside [0, 180] is refused" "$ANISO" adapt "$W/in.mesh" --metric "$W/in.sol" -o "$W/angle.mesh" --angle 200
 grep -q -- "--angle" "$W/err" && [ ! -e "$W/angle.mesh" ] && pass "the message names --angle, no output" || fail "--angle: $(cat "$W/err")"
 cmp -s "$W/in.mesh" "$W/in.mesh.orig" && pass "input still unchanged" || fail "input modified"
+# --threads N: the --parts N scheme with the parts adapted at once, the same mesh bit for bit
+"$ANISO" generate square 10 -o "$W/sq.mesh" >/dev/null
+expect_rc 0 "adapt --threads 2" "$ANISO" adapt "$W/sq.mesh" --hmax 0.008 -o "$W/t2.mesh" -v 0 --threads 2
+expect_rc 0 "adapt --parts 2" "$ANISO" adapt "$W/sq.mesh" --hmax 0.008 -o "$W/p2.mesh" -v 0 --parts 2
+cmp -s "$W/t2.mesh" "$W/p2.mesh" && pass "--threads 2 is --parts 2 bit for bit" || fail "--threads 2 differs from --parts 2"
+expect_rc 0 "adapt, one thread" "$ANISO" adapt "$W/sq.mesh" --hmax 0.008 -o "$W/t1.mesh" -v 0
+cmp -s "$W/t2.mesh" "$W/t1.mesh" && fail "--threads 2 made the serial mesh: no parts at this size?" || pass "--threads 2 adapted by parts"
+expect_rc 2 "--threads 0 is refused" "$ANISO" adapt "$W/sq.mesh" --hmax 0.1 -o "$W/t0.mesh" --threads 0
+grep -q -- "--threads" "$W/err" && [ ! -e "$W/t0.mesh" ] && pass "the message names --threads, no output" || fail "--threads 0: $(cat "$W/err")"
+expect_rc 2 "--threads 2 with --parts 3 is refused" "$ANISO" adapt "$W/sq.mesh" --hmax 0.1 -o "$W/t3.mesh" --threads 2 --parts 3
 finish

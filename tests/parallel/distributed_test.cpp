@@ -70,6 +70,38 @@ TEST(Parts, SplitThenMergeGivesTheMeshBack) {
   }
 }
 
+TEST(Parts, AZoneCarriesItsMarksInAndOut) {
+  // flagged: the vertices on x = 0.5; the zone, 2 rings around them; an adapter that keeps the
+  // zone as it is and marks its vertices with y < 0.5 — the result is the mesh again, and its
+  // marked vertices are those of the zone with y < 0.5 (matched by coordinates)
+  for (const Mesh& mesh : {square_grid(8, 8), cube_grid(4, 4, 4)}) {
+    const MeshPart whole{mesh, uniform_metric(mesh, 0.1)};
+    std::vector<char> near(mesh.n_vertices(), 0);
+    for (Index v = 0; v < mesh.n_vertices(); ++v) near[v] = mesh.point(v)[0] == 0.5;
+    std::set<std::vector<double>> expected;
+    int flagged_in_zone = -1;
+    std::vector<char> out_marks;
+    const MeshPart out = readapt_zone(whole, near, 2, [&](MeshPart& zone, std::vector<char>& marks) {
+      ASSERT_EQ(marks.size(), static_cast<size_t>(zone.mesh.n_vertices()));
+      flagged_in_zone = static_cast<int>(std::count(marks.begin(), marks.end(), 1));
+      for (Index v = 0; v < zone.mesh.n_vertices(); ++v) {
+        const double* p = zone.mesh.point(v);
+        EXPECT_EQ(marks[v] != 0, p[0] == 0.5) << "the zone's marks are `near`'s";
+        marks[v] = p[1] < 0.5;
+        if (marks[v]) expected.emplace(p, p + mesh.dim);
+      }
+    }, &out_marks);
+    EXPECT_EQ(flagged_in_zone, std::count(near.begin(), near.end(), 1));
+    EXPECT_EQ(cell_set(out.mesh), cell_set(mesh));
+    ASSERT_EQ(out_marks.size(), static_cast<size_t>(out.mesh.n_vertices()));
+    std::set<std::vector<double>> marked;
+    for (Index v = 0; v < out.mesh.n_vertices(); ++v)
+      if (out_marks[v]) marked.emplace(out.mesh.point(v), out.mesh.point(v) + mesh.dim);
+    EXPECT_FALSE(expected.empty());
+    EXPECT_EQ(marked, expected);
+  }
+}
+
 TEST(Partition, BalancedAndAwayFromTheCutsToAvoid) {
   const Mesh mesh = square_grid(40, 40);
   const std::vector<double> work(mesh.n_cells(), 1.0);
@@ -176,6 +208,33 @@ TEST(Distributed, ASmallMeshIsTheSerialRunAndALargerOneGetsFewerParts) {
   const AdaptToMetricResult c = adapt_distributed(start, metric, "m", opt, d, count_parts);
   EXPECT_EQ(non_empty, 2);
   EXPECT_TRUE(check_mesh(c.mesh).ok());
+}
+
+TEST(Distributed, PartsOnThreadsAreThePartsInTurnBitForBit) {
+  // rotated-2d from 20x20 by 3 parts (min_part_cells 0: the parts scheme at this size), and a
+  // cube; then a part that throws: the error reaches the caller once every thread has ended
+  AdaptToMetricOptions opt;
+  opt.hgrad = -1;
+  opt.log.verbosity = -1;
+  DistributedOptions d;
+  d.parts = 3;
+  d.min_part_cells = 0;
+  const Mesh square = square_grid(20, 20), cube = cube_grid(4, 4, 4);
+  const std::pair<const Mesh*, std::vector<double>> cases[] = {
+      {&square, testing::sample_metric(square, testing::rotated_2d_metric)}, {&cube, uniform_metric(cube, 0.12)}};
+  for (const auto& [start, metric] : cases) {
+    const AdaptToMetricResult a = adapt_distributed(*start, metric, "m", opt, d, adapt_parts_in_turn);
+    const AdaptToMetricResult b = adapt_distributed(*start, metric, "m", opt, d, adapt_parts_on_threads);
+    EXPECT_GT(a.mesh.n_cells(), start->n_cells());
+    EXPECT_EQ(a.mesh.xyz, b.mesh.xyz);
+    EXPECT_EQ(a.mesh.triangles, b.mesh.triangles);
+    EXPECT_EQ(a.mesh.tetrahedra, b.mesh.tetrahedra);
+    EXPECT_EQ(a.engine.split.n[0], b.engine.split.n[0]);
+  }
+  std::vector<MeshPart> parts(3);
+  for (MeshPart& p : parts) p.mesh = square;  // whole meshes, each with a metric of the wrong size
+  AdaptResult counts;
+  EXPECT_THROW(adapt_parts_on_threads(parts, opt, counts), std::exception);
 }
 
 }  // namespace
