@@ -266,6 +266,8 @@ std::vector<double> run_metric(const AdaptArgs& a, const Mesh& in, std::string* 
 
 int run_adapt(AdaptArgs& a) {
   if (a.defaults) return mpi_world().rank > 0 ? kDone : print_defaults();
+  if (a.threads > 1 && (!a.function.empty() || !a.parametric.empty()))
+    throw InputError("--threads", 0, "threads adapt to a metric by parts: not with --function or --parametric");
   if (mpi_world().size > 1 && (!a.parametric.empty() || !a.function.empty()))
     throw InputError("mpirun", 0, "a distributed run adapts a mesh to a metric (no --function or --parametric)");
   if (!a.parametric.empty()) {
@@ -313,6 +315,7 @@ int run_adapt(AdaptArgs& a) {
       if (!out.empty()) check_output_is_not_input(out, a.input);
     // (the other ranks wait for planar or volume parts)
     if (world.size > 1) throw InputError(a.input, 0, "a surface mesh is not adapted by parts: run it without mpirun");
+    if (a.threads > 1) throw InputError(a.input, 0, "a surface mesh is not adapted by parts: run it without --threads");
     return run_adapt_surface(a, loaded);
   }
   const Mesh& in = flat.flat ? flat.mesh : loaded;

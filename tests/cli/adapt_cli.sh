@@ -104,5 +104,6 @@ expect_rc 0 "adapt, one thread" "$ANISO" adapt "$W/sq.mesh" --hmax 0.008 -o "$W/
 cmp -s "$W/t2.mesh" "$W/t1.mesh" && fail "--threads 2 made the serial mesh: no parts at this size?" || pass "--threads 2 adapted by parts"
 expect_rc 2 "--threads 0 is refused" "$ANISO" adapt "$W/sq.mesh" --hmax 0.1 -o "$W/t0.mesh" --threads 0
 grep -q -- "--threads" "$W/err" && [ ! -e "$W/t0.mesh" ] && pass "the message names --threads, no output" || fail "--threads 0: $(cat "$W/err")"
+expect_rc 2 "--threads 2 with --function is refused" "$ANISO" adapt "$W/sq.mesh" --function "x*x" --target 500 -o "$W/tf.mesh" --threads 2
 expect_rc 2 "--threads 2 with --parts 3 is refused" "$ANISO" adapt "$W/sq.mesh" --hmax 0.1 -o "$W/t3.mesh" --threads 2 --parts 3
 finish
