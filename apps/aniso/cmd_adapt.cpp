@@ -14,6 +14,8 @@
 #include "io/vtu.hpp"
 #include "metric/natural_metric.hpp"
 #include "parallel/distributed.hpp"
+#include "parallel/partition.hpp"
+#include "parallel/parts.hpp"
 #include "metric_options.hpp"
 #include "mpi.hpp"
 #include "pipeline/adapt_to_function.hpp"
@@ -42,7 +44,7 @@ struct AdaptArgs {
   std::string parametric;      // --parametric "X; Y; Z" (of u, v)
   std::vector<double> domain;  // --domain u0 u1 v0 v1
   DistributedOptions distributed;  // --parts K --rounds R: adaptation by parts (in turn, or on MPI ranks)
-  bool rank_files = false;         // under mpirun: each rank also writes its last part (OUT.<rank>.mesh)
+  bool rank_files = false;         // under mpirun: each rank also writes its part of the result (OUT.<rank>.mesh)
   int threads = 1;                 // --threads N: N parts adapted at once on N threads
 };
 
@@ -333,17 +335,23 @@ int run_adapt(AdaptArgs& a) {
   }
   if (!a.svg.empty() && in.dim != 2) throw InputError("--svg", 0, "pictures are planar: use --vtu for a tetrahedral mesh");
   if (flat.flat) a.opt.log.info(1, a.input + ": triangles in the plane z = " + number(flat.z) + ": adapted as a planar mesh, written back in 3D");
-  MeshPart own;  // rank 0's last part (--rank-files)
   AdaptToMetricResult res =
       a.distributed.parts > 1
           ? adapt_distributed(in, std::move(metric), metric_source, a.opt, a.distributed,
-                              world.size > 1   ? mpi_part_adapter(&own)
+                              world.size > 1   ? mpi_part_adapter()
                               : a.threads > 1 ? PartAdapter(adapt_parts_on_threads)
                                               : PartAdapter(adapt_parts_in_turn))
           : adapt_to_metric(in, std::move(metric), metric_source, a.opt);
-  if (world.size > 1) {
+  if (world.size > 1 && a.rank_files) {
+    // the result cut into one part a rank (METIS, equal expected work), each written by its rank
+    // with its cut facets required: together they are the output mesh
+    std::vector<char> on_cut;
+    const std::vector<int> part = partition_cells(res.mesh, cell_work(res.mesh, res.metric), world.size);
+    const std::vector<MeshPart> parts = split_mesh(res.mesh, res.metric, part, world.size, on_cut);
+    mpi_release_workers(&parts);
+    if (parts[0].mesh.n_cells() > 0) write_mesh(rank_file_path(a.output, 0), parts[0].mesh);
+  } else if (world.size > 1) {
     mpi_release_workers();
-    if (a.rank_files && own.mesh.n_cells() > 0) write_mesh(rank_file_path(a.output, 0), own.mesh);
   }
 
   sw.restart();
@@ -428,7 +436,7 @@ Command add_adapt(CLI::App& root) {
                   "--parts: rounds after the first adapt the cells within N rings of the last cuts (default 16; 0: the whole mesh)");
   app->add_option("--part-cells", args->distributed.min_part_cells,
                   "--parts: at least this many expected elements per part, fewer parts otherwise (default 10000; 0: always K)");
-  app->add_flag("--rank-files", args->rank_files, "under mpirun: each rank also writes its last part to OUT.<rank>.mesh");
+  app->add_flag("--rank-files", args->rank_files, "under mpirun: each rank also writes its part of the result to OUT.<rank>.mesh");
   app->add_option("--coarse", args->distributed.coarse, "--parts: first adapt the whole to sizes this many times larger (default 2; 1: no)");
   app->add_flag("--defaults", args->defaults, "print the parameters' defaults and exit (MMG's -val)");
   add_hessian_options(app, args->h, false);

@@ -21,7 +21,7 @@ namespace {
 MpiWorld world;
 
 #ifdef ANISO_MPI
-enum Tag : int { kTagPart = 1, kTagResult = 2, kTagError = 3, kTagDone = 4 };
+enum Tag : int { kTagPart = 1, kTagResult = 2, kTagError = 3, kTagDone = 4, kTagWrite = 5 };
 
 /// A flat byte buffer: what travels between ranks (a part and its counts, or a message).
 class Buffer {
@@ -186,11 +186,15 @@ PartAdapter mpi_part_adapter(MeshPart* own) {
 }
 
 int mpi_worker(const AdaptToMetricOptions& options, const std::string& rank_file) {
-  MeshPart last;
+  MeshPart mine;  // this rank's part of the result (--rank-files)
   for (;;) {
     Buffer in;
     const int tag = receive(in, 0);
     if (tag == kTagDone) break;
+    if (tag == kTagWrite) {
+      mine = get_part(in);
+      continue;
+    }
     MeshPart part = get_part(in);
     Buffer out;
     try {
@@ -208,14 +212,18 @@ int mpi_worker(const AdaptToMetricOptions& options, const std::string& rank_file
       send(err, 0, kTagError);
       continue;
     }
-    last = std::move(part);
   }
-  if (!rank_file.empty() && last.mesh.n_cells() > 0) write_mesh(rank_file, last.mesh);
+  if (!rank_file.empty() && mine.mesh.n_cells() > 0) write_mesh(rank_file, mine.mesh);
   return 0;
 }
 
-void mpi_release_workers() {
+void mpi_release_workers(const std::vector<MeshPart>* parts) {
   for (int r = 1; r < world.size; ++r) {
+    if (parts && r < static_cast<int>(parts->size())) {
+      Buffer b;
+      put_part(b, (*parts)[r]);
+      send(b, r, kTagWrite);
+    }
     Buffer b;
     send(b, r, kTagDone);
   }
@@ -226,7 +234,7 @@ void mpi_finish() {}
 int mpi_abort(int code) { return code; }
 PartAdapter mpi_part_adapter(MeshPart*) { return adapt_parts_in_turn; }
 int mpi_worker(const AdaptToMetricOptions&, const std::string&) { return 0; }
-void mpi_release_workers() {}
+void mpi_release_workers(const std::vector<MeshPart>*) {}
 #endif
 
 }  // namespace aniso::cli

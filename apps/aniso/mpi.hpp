@@ -33,9 +33,10 @@ PartAdapter mpi_part_adapter(MeshPart* own = nullptr);
 /// `dir/name.ext` → `dir/name.<rank>.ext`: where each rank writes its part (--rank-files).
 std::string rank_file_path(const std::string& output, int rank);
 /// Ranks ≥ 1: adapt the parts rank 0 sends with `options` until it says done; with `rank_file`
-/// not empty, the last part adapted is written there (its cut facets required, refs kept).
+/// not empty, the part of the result rank 0 sends last is written there.
 int mpi_worker(const AdaptToMetricOptions& options, const std::string& rank_file);
-/// Rank 0, at the end: tells every rank that the run is over.
-void mpi_release_workers();
+/// Rank 0, at the end: sends rank r its part r of the result when `parts` is given (to write:
+/// --rank-files), then tells every rank that the run is over.
+void mpi_release_workers(const std::vector<MeshPart>* parts = nullptr);
 
 }  // namespace aniso::cli

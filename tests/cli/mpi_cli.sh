@@ -41,12 +41,16 @@ for c in linear-3d-ugawg polar1-3d; do
   cmp -s "$W/$c.np2.mesh" "$W/$c.parts2.mesh" && pass "$c: np 2 is --parts 2 in one process" || fail "$c: np 2 differs from --parts 2"
 done
 
-# per-rank files: each rank's last part, valid meshes
+# per-rank files: each rank's part of the result, valid meshes that together are the output
 expect_rc 0 "np 2 --rank-files" "${MPIRUN[@]}" -np 2 "$ANISO" adapt "$W/linear-3d-ugawg.mesh" --metric "$W/linear-3d-ugawg.sol" \
   -o "$W/ranks.mesh" --hgrad -1 -v 0 --rank-files
+cells() { "$ANISO" stats "$1" --json | $PY -c "import json, sys; print(json.load(sys.stdin)['elements'])"; }
 for r in 0 1; do
   [ -s "$W/ranks.$r.mesh" ] && "$ANISO" stats "$W/ranks.$r.mesh" >/dev/null && pass "rank $r wrote its part" || fail "rank $r: no valid ranks.$r.mesh"
 done
+total=$(cells "$W/ranks.mesh"); n0=$(cells "$W/ranks.0.mesh"); n1=$(cells "$W/ranks.1.mesh")
+[ $((n0 + n1)) -eq "$total" ] && [ "$n0" -gt 0 ] && [ "$n1" -gt 0 ] && pass "the rank files hold the output's $total elements between them ($n0 + $n1)" \
+  || fail "rank files: $n0 + $n1 elements against the output's $total"
 
 # a mesh expected to make fewer than 10^4 elements a part (--part-cells) is the serial run on
 # rank 0, the other ranks idle and end
