@@ -90,15 +90,7 @@ void add_counts(Buffer& b, AdaptResult& into) {
   AdaptResult r;
   for (OpCounts* c : {&r.split, &r.collapse, &r.swap, &r.smooth}) b.get_value(c->n);
   b.get_value(r.passes), b.get_value(r.converged), b.get_value(r.hit_max_cells);
-  for (int k = 0; k < static_cast<int>(OpResult::kCount); ++k) {
-    into.split.n[k] += r.split.n[k];
-    into.collapse.n[k] += r.collapse.n[k];
-    into.swap.n[k] += r.swap.n[k];
-    into.smooth.n[k] += r.smooth.n[k];
-  }
-  into.passes = std::max(into.passes, r.passes);
-  into.converged = into.converged && r.converged;
-  into.hit_max_cells = into.hit_max_cells || r.hit_max_cells;
+  aniso::add_counts(into, r);
 }
 
 void send(Buffer& b, int to, int tag) {
