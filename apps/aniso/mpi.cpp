@@ -151,8 +151,8 @@ int mpi_abort(int code) {
   return code;
 }
 
-PartAdapter mpi_part_adapter(MeshPart* own) {
-  return [own](std::vector<MeshPart>& parts, const AdaptToMetricOptions& options, AdaptResult& counts) {
+PartAdapter mpi_part_adapter() {
+  return [](std::vector<MeshPart>& parts, const AdaptToMetricOptions& options, AdaptResult& counts) {
     const int k = static_cast<int>(parts.size());
     ANISO_CHECK(k == world.size, "one part per rank");
     for (int r = 1; r < k; ++r) {
@@ -162,7 +162,6 @@ PartAdapter mpi_part_adapter(MeshPart* own) {
       parts[r] = MeshPart{};  // rank 0 holds only its own part meanwhile
     }
     adapt_one_part(parts[0], options, counts);
-    if (own) *own = parts[0];
     for (int r = 1; r < k; ++r) {
       Buffer b;
       const int tag = receive(b, r);
@@ -224,7 +223,7 @@ void mpi_release_workers(const std::vector<MeshPart>* parts) {
 void mpi_start(int*, char***) {}
 void mpi_finish() {}
 int mpi_abort(int code) { return code; }
-PartAdapter mpi_part_adapter(MeshPart*) { return adapt_parts_in_turn; }
+PartAdapter mpi_part_adapter() { return adapt_parts_in_turn; }
 int mpi_worker(const AdaptToMetricOptions&, const std::string&) { return 0; }
 void mpi_release_workers(const std::vector<MeshPart>*) {}
 #endif

@@ -27,9 +27,8 @@ void mpi_finish();
 /// Ends the run on every rank with this exit code (MPI_Abort); returns `code` without MPI.
 int mpi_abort(int code);
 
-/// Rank 0's adapter: part r to rank r (r ≥ 1), part 0 here, the adapted parts back; `own`
-/// (optional) gets a copy of rank 0's adapted part of each round (the last one stays).
-PartAdapter mpi_part_adapter(MeshPart* own = nullptr);
+/// Rank 0's adapter: part r to rank r (r ≥ 1), part 0 here, the adapted parts back.
+PartAdapter mpi_part_adapter();
 /// `dir/name.ext` → `dir/name.<rank>.ext`: where each rank writes its part (--rank-files).
 std::string rank_file_path(const std::string& output, int rank);
 /// Ranks ≥ 1: adapt the parts rank 0 sends with `options` until it says done; with `rank_file`
